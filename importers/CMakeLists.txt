@@ -1,0 +1,16 @@
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_library(pathrail_json
+  src/json_read.cpp
+  src/json_write.cpp
+  src/atomic_file.cpp
+)
+add_library(pathrail::json ALIAS pathrail_json)
+set_target_properties(pathrail_json PROPERTIES EXPORT_NAME json)
+target_compile_features(pathrail_json PUBLIC cxx_std_17)
+target_include_directories(pathrail_json PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pathrail_json PUBLIC pathrail::runtime PRIVATE nlohmann_json::nlohmann_json)
+pathrail_set_warnings(pathrail_json)
+pathrail_set_determinism(pathrail_json)

@@ -1,0 +1,78 @@
+// pathrail::json: the rail file format, version 1 (DESIGN.md §6, docs/rail-file.md), read and
+// written with nlohmann-json. Reading validates everything (each path with RawPath::validate, each
+// rail with RawRail::validate and against its path); errors carry the JSON pointer, e.g.
+// "/paths/2/points/7: expected 3 numbers, got 2". No exception escapes.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pathrail/raw_path.hpp"
+#include "pathrail/raw_rail.hpp"
+#include "pathrail/status.hpp"
+
+namespace pathrail {
+
+/// The contents of one rail file: named paths and named rails, in file order.
+struct RailFile {
+  std::vector<RawPath> paths;
+  std::vector<RawRail> rails;
+
+  /// The path with this name, or nullptr.
+  const RawPath* find_path(std::string_view name) const noexcept;
+  /// The rail with this name, or nullptr.
+  const RawRail* find_rail(std::string_view name) const noexcept;
+};
+
+/// Warnings collected while importing, each "location: message". Today the only warning is a field
+/// the format does not know, or one that does not belong to the kind or mode in use (e.g. `speed`
+/// in `keys` timing): "/rails/0/timing/speed: unknown field". Appended only when the read succeeds.
+struct ImportReport {
+  std::vector<std::string> warnings;
+};
+
+/// Limits that keep a hostile file from exhausting memory or the stack, and how strict to be. Each
+/// has a safe default; every limit is inclusive (a value equal to the limit is accepted) and
+/// exceeding one is kLimitExceeded with the location that exceeded it.
+struct JsonReadOptions {
+  std::size_t max_file_bytes = std::size_t{16} << 20;  ///< Bytes of text (or of the file: fstat'ed first).
+  int max_depth = 64;                      ///< Nesting of arrays and objects; the top-level object is 1.
+  std::size_t max_points_per_path = 1000000;  ///< Elements of any one list: points, tangents, times, keys.
+  std::size_t max_paths = 65536;           ///< Also the limit on rails.
+  std::size_t max_string_bytes = 65536;    ///< Bytes of any one string or object key.
+  /// When true, an unknown field is an error (kUnsupported, "unknown field") instead of a warning.
+  bool strict = false;
+};
+
+/// Parses rail-file text. Locations are JSON pointers ("/rails/0/timing/speed"); syntax errors have
+/// an empty location and name the byte offset in the message. Only the first error is reported; on
+/// any error nothing is returned but the error (import is all-or-nothing). Never throws.
+Result<RailFile> read_rail_json(std::string_view text, const JsonReadOptions& options = {},
+                                ImportReport* report = nullptr);
+
+/// Reads and parses a file; the error's location is prefixed by nothing, and callers print
+/// "FILE: location: message". Fails with kIoError if it cannot be opened or read or is not a
+/// regular file (the message names the file and the system's reason; the location is empty), and
+/// with kLimitExceeded if fstat says it is larger than max_file_bytes (checked before reading).
+Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptions& options = {},
+                                ImportReport* report = nullptr);
+
+/// Serializes to rail-file text: 2-space indent, arrays of numbers on one line, doubles in shortest
+/// round-trip form (an integral double prints as "1.0", -0.0 as "-0.0") so they read back
+/// bit-identical. Optional fields are written only when they differ from their defaults, and only
+/// the fields that belong to each path's kind and each rail's modes. Fails with kNotFinite (with
+/// the JSON pointer) on a NaN or infinity instead of writing `null`; with kOutOfRange when a path's
+/// dimensions is not 2 or 3 or a 2D path has a non-zero z; with kWrongType on a name that is not
+/// valid UTF-8. Never throws.
+Result<std::string> write_rail_json(const RailFile& file);
+
+/// Writes bytes to `filename` atomically (POSIX): a temporary file in the same folder (mkstemp),
+/// written whole, fsync'ed, given the old target's permissions (0644 for a new file), then renamed
+/// over the target. On any failure the old target is untouched, the temporary is unlinked, and the
+/// result is kIoError whose message names the file and the system's reason. Never throws. A
+/// symbolic link at `filename` is replaced by the file, not followed.
+Status write_file_atomic(const std::string& filename, std::string_view bytes);
+
+}  // namespace pathrail

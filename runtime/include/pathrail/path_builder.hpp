@@ -1,0 +1,21 @@
+// build_path(): RawPath -> BakedPath. Validates first (RawPath::validate); after that, building
+// cannot fail. Every kind but step becomes piecewise cubic Bézier exactly (G_bezier = M_bezier^-1
+// M G for any cubic basis M), and the arc length of each segment is integrated.
+#pragma once
+
+#include "pathrail/baked_path.hpp"
+#include "pathrail/raw_path.hpp"
+#include "pathrail/status.hpp"
+
+namespace pathrail {
+
+/// Options for building. Defaults suit paths in metres from millimetres to kilometres.
+struct BuildOptions {
+  /// Relative accuracy of each segment's arc length (adaptive Gauss-Legendre). Default 1e-12.
+  double length_tolerance = 1e-12;
+};
+
+/// Validates `raw` and bakes it. The error's location is relative to the path ("points/3").
+Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options = {});
+
+}  // namespace pathrail

@@ -1,0 +1,132 @@
+// RawRail: how something moves along a path (DESIGN.md §6 "rails"): timing, wrap, orientation,
+// roll, scale and camera. Plain data, as authored; validate() checks what it can without the path.
+// What needs the path (distances within its length, a step path taking only `keys` timing, one
+// rotation key per knot) is checked by validate_rail_against_path() in rail_check.hpp.
+#pragma once
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "pathrail/status.hpp"
+
+namespace pathrail {
+
+/// How rail time maps to distance along the path.
+enum class TimingMode {
+  kKeys,          ///< The path's own time (its `times`, or the global parameter without them).
+  kSpeed,         ///< distance = speed * (t - start).
+  kDuration,      ///< distance = L * ease((t - start) / duration).
+  kDistanceKeys,  ///< [[t, d], ...] interpolated by a monotone cubic (Fritsch-Carlson).
+};
+
+/// An easing curve mapping the fraction of time to the fraction of distance.
+struct Ease {
+  enum class Kind { kLinear, kSmoothstep, kCubicBezier };
+  Kind kind = Kind::kLinear;
+  /// CSS cubic-bezier(x1, y1, x2, y2) control values; x1 and x2 in [0, 1]. Used by kCubicBezier.
+  std::array<double, 4> bezier{0.0, 0.0, 1.0, 1.0};
+  /// The name it was written with ("ease-in", "linear"...), or empty for an explicit [x1,y1,x2,y2].
+  /// The writer writes the name when it is a named cubic ease whose values match `bezier` exactly,
+  /// else the four numbers; kLinear and kSmoothstep are always written by name.
+  std::string name = "linear";
+};
+
+/// Parses an ease name (linear, smoothstep, ease-in, ease-out, ease-in-out); false when unknown
+/// (then *out is unchanged). The named cubic eases are CSS's: ease-in = cubic-bezier(.42, 0, 1, 1),
+/// ease-out = (0, 0, .58, 1), ease-in-out = (.42, 0, .58, 1). Sets kind, bezier and name.
+bool parse_ease_name(const std::string& name, Ease* out) noexcept;
+
+struct RailTiming {
+  TimingMode mode = TimingMode::kKeys;
+  double speed = 0.0;      ///< World units per second, > 0 (kSpeed).
+  double duration = 0.0;   ///< Seconds, > 0 (kDuration).
+  Ease ease;               ///< kDuration.
+  std::vector<std::pair<double, double>> distance_keys;  ///< (seconds, distance), >= 2 keys (kDistanceKeys).
+  double start = 0.0;      ///< Seconds: when the motion begins (kSpeed, kDuration; also kKeys/kDistanceKeys offsets).
+  bool start_given = false;  ///< True when the file had `start` (the writer then writes it back).
+};
+
+enum class WrapMode { kClamp, kLoop, kPingPong };
+
+enum class OrientationMode { kRmf, kTangent, kLookAt, kKeys };
+enum class RotationInterpolation { kSlerp, kCubic };
+
+/// The local axis of the moving object that points along travel.
+enum class ForwardAxis { kNegZ, kPosZ, kNegX, kPosX, kNegY, kPosY };
+
+struct RailOrientation {
+  OrientationMode mode = OrientationMode::kRmf;
+  glm::dvec3 up{0.0, 1.0, 0.0};   ///< World up hint; non-zero.
+  ForwardAxis forward = ForwardAxis::kNegZ;
+  // look-at
+  bool has_target = false;
+  glm::dvec3 target{0.0};         ///< World point (kLookAt with a fixed target).
+  std::string target_rail;        ///< Or another rail's name, sampled at the same time.
+  // keys
+  /// One unit quaternion per knot (kKeys); on a closed path the last (back at point 0) must be the
+  /// same rotation as the first (q or -q, within 1e-6 per component after normalizing). Files store
+  /// [x, y, z, w]; glm::dquat's constructor takes (w, x, y, z).
+  std::vector<glm::dquat> rotations;
+  RotationInterpolation interpolation = RotationInterpolation::kSlerp;
+};
+
+struct RailCamera {
+  double yfov = 0.8;    ///< Radians, in (0, pi).
+  double znear = 0.1;   ///< World units, > 0.
+  double zfar = 1000;   ///< World units, > znear.
+  std::vector<std::pair<double, double>> yfov_keys;  ///< (distance, radians).
+};
+
+struct RawRail {
+  std::string name;
+  std::string path;  ///< Name of the path it follows.
+  RailTiming timing;
+  WrapMode wrap = WrapMode::kClamp;
+  RailOrientation orientation;
+  std::vector<std::pair<double, double>> roll;  ///< (distance, radians), distances strictly increasing.
+  std::vector<std::pair<double, glm::dvec3>> scale;  ///< (distance, [sx, sy, sz]).
+  bool has_camera = false;  ///< True when the rail has a `camera` object (the sampler then outputs yfov).
+  RailCamera camera;
+
+  /// Checks every rule that does not need the path, in this order (first failure returned; the
+  /// location is relative to the rail, e.g. "timing/speed", "roll/3/0"):
+  ///  1. `name` and `path` non-empty (kMissingField);
+  ///  2. timing: `start` finite; kSpeed: speed finite and > 0; kDuration: duration finite and > 0,
+  ///     a kCubicBezier ease finite with x1, x2 in [0, 1] ("timing/ease/0" or "/2"); kDistanceKeys:
+  ///     at least 2 keys (kTooFewPoints), finite, t strictly increasing (kNotIncreasing at
+  ///     "timing/keys/I/0"), d >= 0 (kOutOfRange) and non-decreasing ("timing/keys/I/1");
+  ///  3. orientation: `up` finite and non-zero; kLookAt: exactly one of `target` (has_target, finite)
+  ///     and `target_rail` (kMissingField at "orientation/target" when neither, kUnsupported at
+  ///     "orientation/target_rail" when both), and target_rail != name (kUnresolvedName); kKeys: at
+  ///     least one rotation (kMissingField), each finite ("orientation/rotations/I/K", K in file order
+  ///     x, y, z, w) and of length 1 within 1e-3 (kOutOfRange; they are normalized when baked);
+  ///  4. roll, scale (and camera yfov_keys): finite, distances >= 0 and strictly increasing;
+  ///  5. with has_camera: yfov in (0, pi), znear > 0, zfar > znear, yfov_keys values in (0, pi).
+  /// Fields that do not belong to the modes in use (e.g. `speed` in kKeys timing) are not checked.
+  /// The path-dependent rules (distances <= L, one rotation per knot, step paths) are in
+  /// validate_rail_against_path() (rail_check.hpp). Whether target_rail names an existing rail is
+  /// the reader's check (it needs the other rails).
+  Status validate() const;
+};
+
+// Rail-file names of the enums: "keys" | "speed" | "duration" | "distance-keys"; "clamp" | "loop" |
+// "ping-pong"; "rmf" | "tangent" | "look-at" | "keys"; "-z" | "+z" | "-x" | "+x" | "-y" | "+y";
+// "slerp" | "cubic". Each parse_* returns false on an unknown (or differently cased) name and then
+// leaves *out unchanged.
+const char* timing_mode_name(TimingMode mode) noexcept;
+bool parse_timing_mode(const std::string& name, TimingMode* out) noexcept;
+const char* wrap_mode_name(WrapMode mode) noexcept;
+bool parse_wrap_mode(const std::string& name, WrapMode* out) noexcept;
+const char* orientation_mode_name(OrientationMode mode) noexcept;
+bool parse_orientation_mode(const std::string& name, OrientationMode* out) noexcept;
+const char* forward_axis_name(ForwardAxis axis) noexcept;
+bool parse_forward_axis(const std::string& name, ForwardAxis* out) noexcept;
+const char* rotation_interpolation_name(RotationInterpolation interpolation) noexcept;
+bool parse_rotation_interpolation(const std::string& name, RotationInterpolation* out) noexcept;
+
+}  // namespace pathrail

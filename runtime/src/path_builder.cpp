@@ -1,0 +1,239 @@
+// Builds every path kind into piecewise cubic Bézier. Each kind's conversion is the closed form of
+// G_bezier = M_bezier^-1 M_kind G_kind (tests check it against the matrix product); the closed forms
+// keep the shared end points bit-exact, which the matrix product would round.
+#include "pathrail/path_builder.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "detail/arc_length_quadrature.hpp"
+
+namespace pathrail {
+
+class PathBuilderAccess {
+ public:
+  static BakedPath make(const RawPath& raw, std::vector<BezierSegment> segments, std::vector<double> knots,
+                        glm::dvec3 final_value, const BuildOptions& options) {
+    BakedPath path;
+    path.name_ = raw.name;
+    path.kind_ = raw.kind;
+    path.closed_ = raw.closed;
+    path.has_times_ = !raw.times.empty();
+    path.dimensions_ = raw.dimensions;
+    path.final_value_ = final_value;
+    path.cumulative_lengths_.assign(1, 0.0);
+    for (const BezierSegment& s : segments) {
+      const double length =
+          raw.kind == PathKind::kStep ? 0.0 : detail::segment_arc_length(s, options.length_tolerance);
+      path.cumulative_lengths_.push_back(path.cumulative_lengths_.back() + length);
+    }
+    path.segments_ = std::move(segments);
+    path.knots_ = std::move(knots);
+    return path;
+  }
+};
+
+namespace {
+
+// Knot values: the times, or 0, 1, ..., n.
+std::vector<double> global_knots(const RawPath& raw, std::size_t segments) {
+  if (!raw.times.empty()) return raw.times;
+  std::vector<double> knots(segments + 1);
+  for (std::size_t i = 0; i <= segments; ++i) knots[i] = static_cast<double>(i);
+  return knots;
+}
+
+// A Hermite segment (p0, p3, r0, r3 in u) as Bézier: p1 = p0 + r0 / 3, p2 = p3 - r3 / 3.
+BezierSegment hermite_to_bezier(const glm::dvec3& p0, const glm::dvec3& p3, const glm::dvec3& r0, const glm::dvec3& r3) {
+  BezierSegment s;
+  s.p = {p0, p0 + r0 / 3.0, p3 - r3 / 3.0, p3};
+  return s;
+}
+
+// |d|^alpha for the Catmull-Rom knot spacing; sqrt(sqrt()) for 0.5 since it is correctly rounded.
+double knot_spacing(const glm::dvec3& a, const glm::dvec3& b, double alpha) {
+  if (alpha == 0.0) return 1.0;
+  const glm::dvec3 d = b - a;
+  const double d2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  if (alpha == 0.5) return std::sqrt(std::sqrt(d2));
+  if (alpha == 1.0) return std::sqrt(d2);
+  return std::pow(d2, 0.5 * alpha);
+}
+
+// The points and knots of a Catmull-Rom rule, extended by one entry at each end, so that entry
+// e + 1 is point e for e in -1 .. n + 1 (n = number of segments). Tangent at each point 0 .. n.
+struct ExtendedKnots {
+  std::vector<glm::dvec3> points;  // n + 3 entries
+  std::vector<double> knots;       // n + 3 entries
+};
+
+ExtendedKnots extend_for_catmull_rom(const RawPath& raw, double alpha) {
+  const std::vector<glm::dvec3>& p = raw.points;
+  const std::size_t count = p.size();
+  const std::size_t n = raw.closed ? count : count - 1;
+  ExtendedKnots ext;
+  ext.points.resize(n + 3);
+  for (std::size_t e = 0; e <= n; ++e) ext.points[e + 1] = p[e % count];
+  if (raw.closed) {
+    ext.points[0] = p[count - 1];
+    ext.points[n + 2] = p[1 % count];
+  } else if (raw.ends == EndMode::kReflect) {
+    ext.points[0] = 2.0 * p[0] - p[1];
+    ext.points[n + 2] = 2.0 * p[n] - p[n - 1];
+  } else {
+    ext.points[0] = p[0];
+    ext.points[n + 2] = p[n];
+  }
+  ext.knots.resize(n + 3);
+  if (!raw.times.empty()) {
+    for (std::size_t e = 0; e <= n; ++e) ext.knots[e + 1] = raw.times[e];
+  } else {
+    ext.knots[1] = 0.0;
+    for (std::size_t e = 1; e <= n; ++e)
+      ext.knots[e + 1] = ext.knots[e] + knot_spacing(ext.points[e], ext.points[e + 1], alpha);
+  }
+  // Phantom knots mirror the neighbouring interval (periodically on a closed path). Mirroring, not
+  // |phantom - p0|^alpha, keeps clamped ends (phantom == p0) from giving a zero spacing.
+  const double first = raw.closed ? ext.knots[n + 1] - ext.knots[n] : ext.knots[2] - ext.knots[1];
+  const double last = raw.closed ? ext.knots[2] - ext.knots[1] : ext.knots[n + 1] - ext.knots[n];
+  ext.knots[0] = ext.knots[1] - first;
+  ext.knots[n + 2] = ext.knots[n + 1] + last;
+  return ext;
+}
+
+// Tangents (per unit of knot parameter) at points 0 .. n by the non-uniform Catmull-Rom rule
+// (Barry-Goldman; Yuksel, Schaefer, Keyser 2011), times 2 s:
+//   m_i = (p_i - p_i-1)/(t_i - t_i-1) - (p_i+1 - p_i-1)/(t_i+1 - t_i-1) + (p_i+1 - p_i)/(t_i+1 - t_i).
+// With uniform knots it is (p_i+1 - p_i-1)/2, so 2 s m_i = s (p_i+1 - p_i-1), the notes' rule.
+std::vector<glm::dvec3> catmull_rom_tangents(const ExtendedKnots& ext, double tension) {
+  const std::size_t n = ext.points.size() - 3;
+  std::vector<glm::dvec3> m(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) {
+    const glm::dvec3& p0 = ext.points[i];
+    const glm::dvec3& p1 = ext.points[i + 1];
+    const glm::dvec3& p2 = ext.points[i + 2];
+    const double t0 = ext.knots[i], t1 = ext.knots[i + 1], t2 = ext.knots[i + 2];
+    const glm::dvec3 tangent = (p1 - p0) / (t1 - t0) - (p2 - p0) / (t2 - t0) + (p2 - p1) / (t2 - t1);
+    m[i] = (2.0 * tension) * tangent;
+  }
+  return m;
+}
+
+std::vector<BezierSegment> build_catmull_rom(const RawPath& raw, double alpha) {
+  const ExtendedKnots ext = extend_for_catmull_rom(raw, alpha);
+  const std::vector<glm::dvec3> m = catmull_rom_tangents(ext, raw.tension);
+  const std::size_t n = m.size() - 1;
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double span = ext.knots[i + 2] - ext.knots[i + 1];
+    segments[i] = hermite_to_bezier(ext.points[i + 1], ext.points[i + 2], span * m[i], span * m[i + 1]);
+  }
+  return segments;
+}
+
+std::vector<BezierSegment> build_hermite(const RawPath& raw) {
+  const bool single = !raw.tangents.empty();
+  const bool pair = !raw.in_tangents.empty();
+  if (!single && !pair) {
+    // Omitted tangents follow the Catmull-Rom rule with uniform knots (or the times as knots).
+    return build_catmull_rom(raw, 0.0);
+  }
+  const std::size_t count = raw.points.size();
+  const std::size_t n = raw.closed ? count : count - 1;
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % count;
+    const double span = raw.times.empty() ? 1.0 : raw.times[i + 1] - raw.times[i];
+    const glm::dvec3 out = single ? raw.tangents[i] : raw.out_tangents[i];
+    const glm::dvec3 in = single ? raw.tangents[j] : raw.in_tangents[j];
+    segments[i] = hermite_to_bezier(raw.points[i], raw.points[j], span * out, span * in);
+  }
+  return segments;
+}
+
+std::vector<BezierSegment> build_bezier(const RawPath& raw) {
+  const std::size_t count = raw.points.size();
+  const std::size_t n = raw.segment_count();
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < 4; ++k) segments[i].p[k] = raw.points[(3 * i + k) % count];
+  return segments;
+}
+
+std::vector<BezierSegment> build_bspline(const RawPath& raw) {
+  const std::vector<glm::dvec3>& p = raw.points;
+  const std::size_t count = p.size();
+  const std::size_t n = raw.closed ? count : count - 1;
+  // Control points with one phantom at each end: ctrl[e + 1] is point e for e = -1 .. n + 1.
+  std::vector<glm::dvec3> ctrl(n + 3);
+  for (std::size_t e = 0; e <= n; ++e) ctrl[e + 1] = p[e % count];
+  if (raw.closed) {
+    ctrl[0] = p[count - 1];
+    ctrl[n + 2] = p[1 % count];
+  } else {
+    ctrl[0] = 2.0 * p[0] - p[1];
+    ctrl[n + 2] = 2.0 * p[n] - p[n - 1];
+  }
+  // Knot points (p_i-1 + 4 p_i + p_i+1) / 6, computed once so joins are bit-exact.
+  std::vector<glm::dvec3> knot_points(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) knot_points[i] = (ctrl[i] + 4.0 * ctrl[i + 1] + ctrl[i + 2]) / 6.0;
+  if (!raw.closed) {
+    knot_points[0] = p[0];  // exactly, as the reflected phantoms make it in exact arithmetic
+    knot_points[n] = p[n];
+  } else {
+    knot_points[n] = knot_points[0];
+  }
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3& a = ctrl[i + 1];
+    const glm::dvec3& b = ctrl[i + 2];
+    segments[i].p = {knot_points[i], (2.0 * a + b) / 3.0, (a + 2.0 * b) / 3.0, knot_points[i + 1]};
+  }
+  return segments;
+}
+
+std::vector<BezierSegment> build_linear(const RawPath& raw) {
+  const std::size_t count = raw.points.size();
+  const std::size_t n = raw.closed ? count : count - 1;
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3& a = raw.points[i];
+    const glm::dvec3& b = raw.points[(i + 1) % count];
+    segments[i].p = {a, a + (b - a) / 3.0, b + (a - b) / 3.0, b};
+  }
+  return segments;
+}
+
+std::vector<BezierSegment> build_step(const RawPath& raw) {
+  const std::size_t n = raw.segment_count();
+  std::vector<BezierSegment> segments(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3& v = raw.points[i];
+    segments[i].p = {v, v, v, v};
+  }
+  return segments;
+}
+
+}  // namespace
+
+Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options) {
+  Status status = raw.validate();
+  if (!status) return status;
+  // From here on nothing can fail.
+  std::vector<BezierSegment> segments;
+  switch (raw.kind) {
+    case PathKind::kCatmullRom: segments = build_catmull_rom(raw, raw.times.empty() ? raw.alpha : 0.0); break;
+    case PathKind::kHermite: segments = build_hermite(raw); break;
+    case PathKind::kBezier: segments = build_bezier(raw); break;
+    case PathKind::kBSpline: segments = build_bspline(raw); break;
+    case PathKind::kLinear: segments = build_linear(raw); break;
+    case PathKind::kStep: segments = build_step(raw); break;
+  }
+  glm::dvec3 final_value = raw.points.back();
+  if (raw.closed) final_value = raw.points.front();
+  if (!segments.empty() && raw.kind != PathKind::kStep) final_value = segments.back().p[3];
+  std::vector<double> knots = global_knots(raw, segments.size());
+  return PathBuilderAccess::make(raw, std::move(segments), std::move(knots), final_value, options);
+}
+
+}  // namespace pathrail

@@ -1,0 +1,105 @@
+// validate_rail_against_path(): the rail rules that need the baked path (rail_check.hpp).
+#include "pathrail/rail_check.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pathrail {
+
+namespace {
+
+std::string number_text(double value) {
+  char buffer[64];
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
+// Distances may exceed the length by this fraction of it (rounding in the author's tool).
+constexpr double kLengthTolerance = 1e-9;
+// Largest per-component difference between a closed path's first and last rotation (after
+// normalizing both, and allowing q == -q).
+constexpr double kSeamRotationTolerance = 1e-6;
+
+bool within_length(double d, double length) { return d >= 0.0 && d <= length + kLengthTolerance * length; }
+
+Status distance_out_of_range(std::string location, double d, double length) {
+  return Status(ErrorCode::kOutOfRange, std::move(location),
+                "distance " + number_text(d) + " is outside the path's length [0, " + number_text(length) + "]");
+}
+
+template <typename V>
+Status check_key_distances(const std::vector<std::pair<double, V>>& keys, const std::string& what, double length) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (!within_length(keys[i].first, length)) {
+      return distance_out_of_range(what + "/" + std::to_string(i) + "/0", keys[i].first, length);
+    }
+  }
+  return Status();
+}
+
+glm::dquat normalized(const glm::dquat& q) {
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  return glm::dquat(q.w / n, q.x / n, q.y / n, q.z / n);
+}
+
+double max_component_difference(const glm::dquat& a, const glm::dquat& b, double sign) {
+  return std::fmax(std::fmax(std::fabs(a.x - sign * b.x), std::fabs(a.y - sign * b.y)),
+                   std::fmax(std::fabs(a.z - sign * b.z), std::fabs(a.w - sign * b.w)));
+}
+
+}  // namespace
+
+Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
+  const double length = path.length();
+
+  if (path.kind() == PathKind::kStep && rail.timing.mode != TimingMode::kKeys) {
+    return Status(ErrorCode::kUnsupported, "timing/mode",
+                  std::string("a step path takes only `keys` timing, not `") + timing_mode_name(rail.timing.mode) +
+                      "`");
+  }
+
+  if (rail.timing.mode == TimingMode::kDistanceKeys) {
+    const auto& keys = rail.timing.distance_keys;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!within_length(keys[i].second, length)) {
+        return distance_out_of_range("timing/keys/" + std::to_string(i) + "/1", keys[i].second, length);
+      }
+    }
+  }
+
+  if (rail.orientation.mode == OrientationMode::kKeys) {
+    const auto& rotations = rail.orientation.rotations;
+    const std::size_t knots = path.knots().size();
+    if (rotations.size() != knots) {
+      return Status(ErrorCode::kBadCount, "orientation/rotations",
+                    "expected " + std::to_string(knots) + " rotations (one per knot" +
+                        (path.closed() ? std::string(", the last repeating the first") : std::string()) + "), got " +
+                        std::to_string(rotations.size()));
+    }
+    // A closed path is back at point 0 at its last knot: the pose there must be the first one.
+    if (path.closed() && knots >= 2) {
+      const glm::dquat first = normalized(rotations.front());
+      const glm::dquat last = normalized(rotations.back());
+      const double diff = std::fmin(max_component_difference(first, last, 1.0),
+                                    max_component_difference(first, last, -1.0));
+      if (!(diff <= kSeamRotationTolerance)) {
+        return Status(ErrorCode::kOutOfRange, "orientation/rotations/" + std::to_string(knots - 1),
+                      "on a closed path the last rotation must equal the first (q or -q; differs by " +
+                          number_text(diff) + ")");
+      }
+    }
+  }
+
+  if (Status s = check_key_distances(rail.roll, "roll", length); !s.ok()) return s;
+  if (Status s = check_key_distances(rail.scale, "scale", length); !s.ok()) return s;
+  if (rail.has_camera) {
+    if (Status s = check_key_distances(rail.camera.yfov_keys, "camera/yfov_keys", length); !s.ok()) return s;
+  }
+  return Status();
+}
+
+}  // namespace pathrail

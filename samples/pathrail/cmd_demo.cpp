@@ -1,0 +1,60 @@
+// pathrail demo [--out DIR] [--input FILE]: the main job on the shipped camera rail.
+#include <cstdio>
+#include <string>
+#include <sys/stat.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pathrail/bezier_export.hpp"
+#include "pathrail/continuity.hpp"
+#include "pathrail/path_builder.hpp"
+
+#ifndef PATHRAIL_SAMPLES_DATA
+#define PATHRAIL_SAMPLES_DATA "samples/data"
+#endif
+
+namespace pathrail::cli {
+
+namespace {
+void make_directory(const std::string& dir) {
+  struct stat st;
+  if (stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) input_error(dir + ": exists and is not a directory");
+    return;
+  }
+  if (mkdir(dir.c_str(), 0755) != 0) input_error(dir + ": cannot create the output directory");
+}
+}  // namespace
+
+int run_demo(const Argv& argv) {
+  const Args args(argv, {"--out", "--input"}, {});
+  if (!args.positional().empty()) usage_error("demo takes no positional arguments");
+  const std::string input = args.value("--input").value_or(std::string(PATHRAIL_SAMPLES_DATA) + "/camera_rail.json");
+  const std::string out = args.value("--out").value_or("pathrail-demo");
+  make_directory(out);
+
+  const RailFile file = load_rail_file(input);
+  RailFile bezier;
+  bezier.rails = file.rails;
+  std::string report;
+  for (const RawPath& raw : file.paths) {
+    Result<BakedPath> built = build_path(raw);
+    if (!built) input_error(input + ": " + built.status().to_string());
+    const BakedPath& path = built.value();
+    bezier.paths.push_back(to_bezier_path(path));
+    int worst_c = 2;
+    for (const JoinContinuity& j : analyze_continuity(path)) worst_c = j.c < worst_c ? j.c : worst_c;
+    report += "path " + path.name() + ": " + path_kind_name(path.kind()) + ", " + std::to_string(path.segment_count()) +
+              " segments, length " + format_number(path.length()) + ", C" + std::to_string(worst_c) + " at every join\n";
+  }
+  Result<std::string> text = write_rail_json(bezier);
+  if (!text) input_error(input + ": " + text.status().to_string());
+  const std::string bezier_file = out + "/camera_rail.bezier.json";
+  emit(bezier_file, text.value());
+
+  std::printf("pathrail demo: %s\n%s", input.c_str(), report.c_str());
+  std::printf("wrote %s (every path as exact cubic Bezier control points)\n", bezier_file.c_str());
+  return kExitOk;
+}
+
+}  // namespace pathrail::cli

@@ -1,0 +1,154 @@
+// pathrail inspect FILE [--json] [--tol T]
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pathrail/continuity.hpp"
+#include "pathrail/path_builder.hpp"
+#include "rail_support.hpp"
+
+namespace pathrail::cli {
+
+namespace {
+
+std::string describe_kind(const RawPath& raw) {
+  std::string s = path_kind_name(raw.kind);
+  if (raw.kind == PathKind::kCatmullRom) {
+    s += raw.times.empty() ? " (alpha " + format_number(raw.alpha) : " (knots from times";
+    s += ", tension " + format_number(raw.tension) + (raw.closed ? "" : std::string(", ends ") + end_mode_name(raw.ends)) + ")";
+  } else if (raw.kind == PathKind::kHermite) {
+    s += raw.tangents.empty() && raw.in_tangents.empty() ? " (catmull-rom tangents, tension " + format_number(raw.tension) + ")"
+         : raw.tangents.empty() ? " (in/out tangents)" : " (tangents)";
+  }
+  return s;
+}
+
+std::string describe_timing(const RailTiming& t) {
+  std::string s = timing_mode_name(t.mode);
+  switch (t.mode) {
+    case TimingMode::kSpeed: s += " " + format_number(t.speed) + " units/s"; break;
+    case TimingMode::kDuration: s += " " + format_number(t.duration) + " s, ease " + (t.ease.name.empty() ? "cubic-bezier" : t.ease.name); break;
+    case TimingMode::kDistanceKeys: s += " (" + std::to_string(t.distance_keys.size()) + " keys)"; break;
+    case TimingMode::kKeys: break;
+  }
+  if (t.start != 0.0) s += ", start " + format_number(t.start) + " s";
+  return s;
+}
+
+struct BuiltPath {
+  const RawPath* raw;
+  BakedPath path;
+  std::vector<JoinContinuity> joins;
+};
+
+void print_text(const std::string& filename, const RailFile& file, const std::vector<BuiltPath>& built) {
+  std::printf("%s: %zu path%s, %zu rail%s\n", filename.c_str(), file.paths.size(), file.paths.size() == 1 ? "" : "s",
+              file.rails.size(), file.rails.size() == 1 ? "" : "s");
+  for (const BuiltPath& b : built) {
+    const BakedPath& p = b.path;
+    std::printf("\npath \"%s\": %s, %s, %zu segment%s, length %s\n", p.name().c_str(), describe_kind(*b.raw).c_str(),
+                p.closed() ? "closed" : "open", p.segment_count(), p.segment_count() == 1 ? "" : "s",
+                format_number(p.length()).c_str());
+    std::printf("  parameter: %s\n", p.has_times() ? "time (seconds)" : "global (segment i covers [i, i+1])");
+    for (std::size_t i = 0; i < p.segment_count(); ++i) {
+      std::printf("  segment %zu: %s [%s, %s], length %s\n", i, p.has_times() ? "time" : "param",
+                  format_number(p.knots()[i]).c_str(), format_number(p.knots()[i + 1]).c_str(),
+                  format_number(p.cumulative_lengths()[i + 1] - p.cumulative_lengths()[i]).c_str());
+    }
+    for (const JoinContinuity& j : b.joins) {
+      std::printf("  join at knot %zu%s: C%d G%d in %s parameter (tangent ratio %s, angle %s rad, curvature jump %s)\n",
+                  j.knot, j.knot == 0 ? " (seam)" : "", j.c, j.g, continuity_parameter_name(j.parameter),
+                  format_number(j.tangent_ratio).c_str(), format_number(j.tangent_angle).c_str(),
+                  format_number(j.curvature_jump).c_str());
+    }
+  }
+  for (const RawRail& r : file.rails) {
+    std::printf("\nrail \"%s\" on path \"%s\": timing %s, wrap %s, orientation %s", r.name.c_str(), r.path.c_str(),
+                describe_timing(r.timing).c_str(), wrap_mode_name(r.wrap), orientation_mode_name(r.orientation.mode));
+    if (!r.roll.empty()) std::printf(", roll %zu keys", r.roll.size());
+    if (!r.scale.empty()) std::printf(", scale %zu keys", r.scale.size());
+    if (r.has_camera) std::printf(", camera yfov %s", format_number(r.camera.yfov).c_str());
+    std::printf("\n");
+    const std::vector<std::string> unsampled = unsampled_rail_fields(r);
+    if (!unsampled.empty()) {
+      std::string list;
+      for (const std::string& f : unsampled) list += (list.empty() ? "" : ", ") + f;
+      std::printf("  validated but not sampled yet by this build: %s\n", list.c_str());
+    }
+  }
+}
+
+std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built) {
+  JsonOut j;
+  j.begin_object().key("paths").begin_array();
+  for (const BuiltPath& b : built) {
+    const BakedPath& p = b.path;
+    j.begin_object();
+    j.key("name").value(p.name()).key("kind").value(path_kind_name(p.kind())).key("closed").value(p.closed());
+    j.key("segments").value(p.segment_count()).key("length").value(p.length());
+    j.key("parameter").value(p.has_times() ? "time" : "global");
+    j.key("knots").begin_array();
+    for (double k : p.knots()) j.value(k);
+    j.end_array();
+    j.key("segment_lengths").begin_array();
+    for (std::size_t i = 0; i < p.segment_count(); ++i) j.value(p.cumulative_lengths()[i + 1] - p.cumulative_lengths()[i]);
+    j.end_array();
+    j.key("joins").begin_array();
+    for (const JoinContinuity& c : b.joins) {
+      j.begin_object();
+      j.key("knot").value(c.knot).key("c").value(c.c).key("g").value(c.g);
+      j.key("parameter").value(continuity_parameter_name(c.parameter));
+      j.key("position_gap").value(c.position_gap).key("tangent_ratio").value(c.tangent_ratio);
+      j.key("tangent_angle").value(c.tangent_angle).key("derivative_jump").value(c.derivative_jump);
+      j.key("second_derivative_jump").value(c.second_derivative_jump).key("curvature_jump").value(c.curvature_jump);
+      j.end_object();
+    }
+    j.end_array().end_object();
+  }
+  j.end_array().key("rails").begin_array();
+  for (const RawRail& r : file.rails) {
+    j.begin_object();
+    j.key("name").value(r.name).key("path").value(r.path);
+    j.key("timing").value(timing_mode_name(r.timing.mode)).key("wrap").value(wrap_mode_name(r.wrap));
+    j.key("orientation").value(orientation_mode_name(r.orientation.mode));
+    j.key("roll_keys").value(r.roll.size()).key("scale_keys").value(r.scale.size()).key("camera").value(r.has_camera);
+    j.key("unsampled").begin_array();
+    for (const std::string& f : unsampled_rail_fields(r)) j.value(f);
+    j.end_array().end_object();
+  }
+  j.end_array().end_object();
+  return j.str() + "\n";
+}
+
+}  // namespace
+
+int run_inspect(const Argv& argv) {
+  const Args args(argv, {"--tol"}, {"--json"});
+  if (args.positional().size() != 1) usage_error("expected one FILE");
+  ContinuityOptions options;
+  if (auto tol = args.value("--tol")) {
+    const auto v = parse_number(*tol);
+    if (!v || !(*v > 0.0) || !std::isfinite(*v)) usage_error("--tol must be a positive number");
+    options.tolerance = *v;
+  }
+  const std::string& filename = args.positional()[0];
+  const RailFile file = load_rail_file(filename);
+  std::vector<BuiltPath> built;
+  for (const RawPath& raw : file.paths) {
+    Result<BakedPath> path = build_path(raw);
+    if (!path) input_error(filename + ": " + path.status().to_string());  // validated already
+    BuiltPath b{&raw, std::move(path).value(), {}};
+    b.joins = analyze_continuity(b.path, options);
+    built.push_back(std::move(b));
+  }
+  if (args.has("--json")) {
+    emit(std::nullopt, to_json(file, built));
+  } else {
+    print_text(filename, file, built);
+  }
+  return kExitOk;
+}
+
+}  // namespace pathrail::cli

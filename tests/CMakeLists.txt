@@ -1,0 +1,29 @@
+find_package(doctest CONFIG REQUIRED)
+include(doctest)
+
+# Shared main and helpers (CHECK_VEC3_NEAR, seeded random paths) for every suite.
+add_library(pathrail_test_support STATIC support/test_main.cpp support/random_paths.cpp)
+target_include_directories(pathrail_test_support PUBLIC support)
+target_link_libraries(pathrail_test_support PUBLIC pathrail::runtime doctest::doctest)
+
+# pathrail_add_test(NAME sources... [LIBS libs...]): one doctest executable per area, every case its
+# own ctest test, run from the tests/ folder so data paths are stable.
+function(pathrail_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE pathrail_test_support ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE PATHRAIL_TEST_DATA="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
+                                             PATHRAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  pathrail_set_warnings(${name})
+  doctest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+endfunction()
+
+add_subdirectory(math)
+add_subdirectory(paths)
+if(TARGET pathrail_json AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/json/CMakeLists.txt)
+  add_subdirectory(json)
+endif()
+if(TARGET pathrail)
+  add_subdirectory(cli)
+endif()
+add_subdirectory(package)

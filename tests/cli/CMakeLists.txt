@@ -1,0 +1,5 @@
+pathrail_add_test(test_cli test_cli.cpp cli_runner.cpp LIBS pathrail::json)
+target_compile_definitions(test_cli PRIVATE PATHRAIL_CLI="$<TARGET_FILE:pathrail>"
+                                            PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data"
+                                            PATHRAIL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_dependencies(test_cli pathrail)

@@ -1,0 +1,166 @@
+// The `pathrail` command: exit codes, error lines, output formats (DESIGN.md §7).
+#include <cmath>
+#include <string>
+
+#include "cli_runner.hpp"
+#include "pathrail/json.hpp"
+#include "pathrail/path_builder.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+const std::string kDemo = std::string(PATHRAIL_SAMPLES_DATA) + "/camera_rail.json";
+
+const char* kSimple = R"({"pathrail": 1, "paths": [
+  {"name": "track", "kind": "catmull-rom", "alpha": 0.5, "points": [[0, 0, 0], [4, 0, 1], [8, 2, 1], [12, 2, 0]]}]})";
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+}  // namespace
+
+TEST_SUITE("Cli") {
+  TEST_CASE("every verb has --help, and unknown verbs or options are usage errors (exit 2)") {
+    for (const char* verb : {"inspect", "convert", "eval", "demo"}) {
+      const CliResult r = run_cli(std::string(verb) + " --help");
+      CHECK(r.exit_code == 0);
+      CHECK(r.out.find("pathrail " + std::string(verb)) != std::string::npos);
+    }
+    CHECK(run_cli("--help").exit_code == 0);
+    CHECK(run_cli("").exit_code == 2);
+    CHECK(run_cli("frobnicate").exit_code == 2);
+    CHECK(run_cli("inspect --bogus x.json").exit_code == 2);
+    CHECK(run_cli("inspect").exit_code == 2);
+    CHECK(run_cli("eval " + kDemo + " --path crane").exit_code == 2);  // no query
+    CHECK(run_cli("convert " + kDemo + " --to nonsense").exit_code == 2);
+  }
+
+  TEST_CASE("bad input exits 1 with one line naming the file and the JSON pointer") {
+    const std::string bad = write_temp_file("bad_points.json", R"({"pathrail": 1, "paths": [
+      {"name": "a", "kind": "linear", "points": [[0, 0, 0], [1, 0, 0]]},
+      {"name": "b", "kind": "linear", "points": [[0, 0, 0], [1, 0, 0]]},
+      {"name": "c", "kind": "linear", "points": [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [4, 0, 0], [5, 0, 0], [6, 0, 0], [7, 0]]}]})");
+    const CliResult r = run_cli("inspect '" + bad + "'");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err == bad + ": /paths/2/points/7: expected 3 numbers, got 2\n");
+    CHECK(r.out.empty());
+    const CliResult missing = run_cli("inspect /nonexistent/rail.json");
+    CHECK(missing.exit_code == 1);
+    CHECK(missing.err.find("/nonexistent/rail.json") == 0);
+    CHECK(count_lines(missing.err) == 1);
+  }
+
+  TEST_CASE("inspect reports kinds, segments, lengths and continuity, also as JSON") {
+    const CliResult text = run_cli("inspect " + kDemo);
+    CHECK(text.exit_code == 0);
+    CHECK(text.out.find("path \"flythrough\": catmull-rom") != std::string::npos);
+    CHECK(text.out.find("join at knot 0 (seam)") != std::string::npos);
+    CHECK(text.out.find("not sampled yet") != std::string::npos);
+    const CliResult json = run_cli("inspect --json " + kDemo);
+    CHECK(json.exit_code == 0);
+    CHECK(json.out.find("\"paths\": [{\"name\": \"flythrough\", \"kind\": \"catmull-rom\", \"closed\": true, \"segments\": 8") != std::string::npos);
+    CHECK(json.out.find("\"joins\": [{\"knot\": 1, \"c\": 0, \"g\": 1, \"parameter\": \"global\"") != std::string::npos);
+    CHECK(json.out.find("\"knot\": 1, \"c\": 1, \"g\": 1, \"parameter\": \"time\"") != std::string::npos);  // crane
+  }
+
+  TEST_CASE("eval --param prints exact key positions and derivatives, CSV and JSON") {
+    const std::string file = write_temp_file("simple.json", kSimple);
+    const CliResult r = run_cli("eval '" + file + "' --param 0,1,2.5,3 --derivatives");
+    REQUIRE(r.exit_code == 0);
+    const std::string header = "param,px,py,pz,dx,dy,dz,ddx,ddy,ddz\n";
+    REQUIRE(r.out.substr(0, header.size()) == header);
+    CHECK(r.out.find("\n0,0,0,0,") != std::string::npos);
+    CHECK(r.out.find("\n1,4,0,1,") != std::string::npos);
+    CHECK(r.out.find("\n3,12,2,0,") != std::string::npos);
+    CHECK(count_lines(r.out) == 5);
+    const CliResult j = run_cli("eval '" + file + "' --param 1 --format json");
+    CHECK(j.out == "{\"columns\": [\"param\", \"px\", \"py\", \"pz\"], \"rows\": [[1, 4, 0, 1]]}\n");
+    // Outside [0, n] on an open path is bad input.
+    const CliResult out_of_range = run_cli("eval '" + file + "' --param 3.5");
+    CHECK(out_of_range.exit_code == 1);
+    CHECK(out_of_range.err.find("--param 3.5") != std::string::npos);
+  }
+
+  TEST_CASE("eval numbers read back bit-identical to the library's own evaluation") {
+    const std::string file = write_temp_file("simple2.json", kSimple);
+    const CliResult r = run_cli("eval '" + file + "' --param 0.1,1.7,2.9");
+    REQUIRE(r.exit_code == 0);
+    const auto parsed = pathrail::read_rail_json(kSimple);
+    REQUIRE(parsed.ok());
+    const auto path = pathrail::build_path(parsed->paths[0]);
+    REQUIRE(path.ok());
+    std::size_t line_start = r.out.find('\n') + 1;
+    for (double p : {0.1, 1.7, 2.9}) {
+      const std::size_t line_end = r.out.find('\n', line_start);
+      const std::string line = r.out.substr(line_start, line_end - line_start);
+      line_start = line_end + 1;
+      double values[4];
+      std::size_t pos = 0;
+      for (double& v : values) {
+        const std::size_t comma = line.find(',', pos);
+        v = std::stod(line.substr(pos, comma - pos));
+        pos = comma + 1;
+      }
+      const glm::dvec3 expected = path->evaluate_param(p).position;
+      CHECK(values[0] == p);
+      CHECK(values[1] == expected.x);
+      CHECK(values[2] == expected.y);
+      CHECK(values[3] == expected.z);
+    }
+  }
+
+  TEST_CASE("eval --time uses the path's own times and derivatives per second") {
+    const CliResult r = run_cli("eval " + kDemo + " --path crane --time 0,2,5 --derivatives");
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("\n0,0,1,0,0,4,0,") != std::string::npos);  // tangent (0,4,0) per second
+    CHECK(r.out.find("\n2,0,6,-4,0,3,-5,") != std::string::npos);
+    CHECK(r.out.find("\n5,3,8,-8,4,0,-2,") != std::string::npos);
+    // Two paths and no --path: bad input that says how to choose.
+    const CliResult ambiguous = run_cli("eval " + kDemo + " --time 0");
+    CHECK(ambiguous.exit_code == 1);
+    CHECK(ambiguous.err.find("--path") != std::string::npos);
+  }
+
+  TEST_CASE("convert --to bezier writes a rail file that evaluates to the same curve") {
+    const std::string out = std::string(PATHRAIL_TEST_OUTPUT) + "/demo.bezier.json";
+    std::remove(out.c_str());
+    const CliResult r = run_cli("convert " + kDemo + " --to bezier -o '" + out + "'");
+    REQUIRE(r.exit_code == 0);
+    const auto original = pathrail::read_rail_file(kDemo);
+    const auto converted = pathrail::read_rail_file(out);
+    REQUIRE(original.ok());
+    REQUIRE(converted.ok());
+    REQUIRE(converted->paths.size() == original->paths.size());
+    CHECK(converted->rails.size() == original->rails.size());
+    for (std::size_t i = 0; i < original->paths.size(); ++i) {
+      CHECK(converted->paths[i].kind == pathrail::PathKind::kBezier);
+      const auto a = pathrail::build_path(original->paths[i]);
+      const auto b = pathrail::build_path(converted->paths[i]);
+      REQUIRE(a.ok());
+      REQUIRE(b.ok());
+      REQUIRE(a->segment_count() == b->segment_count());
+      CHECK(a->knots() == b->knots());
+      for (std::size_t s = 0; s < a->segment_count(); ++s)
+        for (int k = 0; k < 4; ++k) CHECK(a->segments()[s].p[k] == b->segments()[s].p[k]);
+    }
+  }
+
+  TEST_CASE("a failed convert leaves no output file behind") {
+    const std::string bad = write_temp_file("bad_kind.json", R"({"pathrail": 1, "paths": [{"name": "a", "kind": "spiral", "points": [[0,0,0],[1,0,0]]}]})");
+    const std::string out = std::string(PATHRAIL_TEST_OUTPUT) + "/should_not_exist.json";
+    std::remove(out.c_str());
+    const CliResult r = run_cli("convert '" + bad + "' --to bezier -o '" + out + "'");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("/paths/0/kind") != std::string::npos);
+    CHECK_FALSE(file_exists(out));
+  }
+
+  TEST_CASE("demo runs the main job and says where its outputs are") {
+    const std::string dir = std::string(PATHRAIL_TEST_OUTPUT) + "/demo";
+    const CliResult r = run_cli("demo --out '" + dir + "'");
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find(dir + "/camera_rail.bezier.json") != std::string::npos);
+    CHECK(file_exists(dir + "/camera_rail.bezier.json"));
+  }
+}

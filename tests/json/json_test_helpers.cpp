@@ -1,0 +1,300 @@
+#include "json_test_helpers.hpp"
+
+#include <charconv>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "pathrail/path_builder.hpp"
+#include "random_paths.hpp"
+
+using namespace pathrail;
+
+namespace pathrail_test {
+
+namespace {
+
+std::string text_of(double v) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
+}
+
+// Collects the first difference.
+struct Diff {
+  std::string first;
+  void note(const std::string& where, const std::string& what) {
+    if (first.empty()) first = where + ": " + what;
+  }
+  void num(const std::string& where, double a, double b) {
+    if (std::memcmp(&a, &b, sizeof a) != 0) note(where, text_of(a) + " vs " + text_of(b));
+  }
+  void vec(const std::string& where, const glm::dvec3& a, const glm::dvec3& b) {
+    num(where + ".x", a.x, b.x);
+    num(where + ".y", a.y, b.y);
+    num(where + ".z", a.z, b.z);
+  }
+  template <typename T>
+  void same(const std::string& where, const T& a, const T& b) {
+    if (!(a == b)) note(where, "differ");
+  }
+  void vecs(const std::string& where, const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b) {
+    if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) vec(where + "[" + std::to_string(i) + "]", a[i], b[i]);
+  }
+  void nums(const std::string& where, const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) num(where + "[" + std::to_string(i) + "]", a[i], b[i]);
+  }
+  void pairs(const std::string& where, const std::vector<std::pair<double, double>>& a,
+             const std::vector<std::pair<double, double>>& b) {
+    if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      num(where + "[" + std::to_string(i) + "].first", a[i].first, b[i].first);
+      num(where + "[" + std::to_string(i) + "].second", a[i].second, b[i].second);
+    }
+  }
+};
+
+void compare_path(Diff& d, const std::string& w, const RawPath& a, const RawPath& b) {
+  d.same(w + ".name", a.name, b.name);
+  d.same(w + ".kind", a.kind, b.kind);
+  d.same(w + ".closed", a.closed, b.closed);
+  d.same(w + ".dimensions", a.dimensions, b.dimensions);
+  d.vecs(w + ".points", a.points, b.points);
+  d.nums(w + ".times", a.times, b.times);
+  // A catmull-rom path with times does not use (and the file cannot hold) alpha unless it was given.
+  const bool alpha_unused = a.kind != PathKind::kCatmullRom || (!a.times.empty() && !a.alpha_given);
+  if (!alpha_unused) d.num(w + ".alpha", a.alpha, b.alpha);
+  d.same(w + ".alpha_given", a.alpha_given, b.alpha_given);
+  d.num(w + ".tension", a.tension, b.tension);
+  d.same(w + ".ends", a.ends, b.ends);
+  d.vecs(w + ".tangents", a.tangents, b.tangents);
+  d.vecs(w + ".in_tangents", a.in_tangents, b.in_tangents);
+  d.vecs(w + ".out_tangents", a.out_tangents, b.out_tangents);
+}
+
+void compare_rail(Diff& d, const std::string& w, const RawRail& a, const RawRail& b) {
+  d.same(w + ".name", a.name, b.name);
+  d.same(w + ".path", a.path, b.path);
+  const RailTiming &ta = a.timing, &tb = b.timing;
+  d.same(w + ".timing.mode", ta.mode, tb.mode);
+  d.num(w + ".timing.speed", ta.speed, tb.speed);
+  d.num(w + ".timing.duration", ta.duration, tb.duration);
+  d.same(w + ".timing.ease.kind", ta.ease.kind, tb.ease.kind);
+  for (std::size_t i = 0; i < 4; ++i) d.num(w + ".timing.ease.bezier[" + std::to_string(i) + "]", ta.ease.bezier[i], tb.ease.bezier[i]);
+  d.same(w + ".timing.ease.name", ta.ease.name, tb.ease.name);
+  d.pairs(w + ".timing.distance_keys", ta.distance_keys, tb.distance_keys);
+  d.num(w + ".timing.start", ta.start, tb.start);
+  d.same(w + ".timing.start_given", ta.start_given, tb.start_given);
+  d.same(w + ".wrap", a.wrap, b.wrap);
+  const RailOrientation &oa = a.orientation, &ob = b.orientation;
+  d.same(w + ".orientation.mode", oa.mode, ob.mode);
+  d.vec(w + ".orientation.up", oa.up, ob.up);
+  d.same(w + ".orientation.forward", oa.forward, ob.forward);
+  d.same(w + ".orientation.has_target", oa.has_target, ob.has_target);
+  d.vec(w + ".orientation.target", oa.target, ob.target);
+  d.same(w + ".orientation.target_rail", oa.target_rail, ob.target_rail);
+  if (oa.rotations.size() != ob.rotations.size()) {
+    d.note(w + ".orientation.rotations", "sizes differ");
+  } else {
+    for (std::size_t i = 0; i < oa.rotations.size(); ++i) {
+      const std::string r = w + ".orientation.rotations[" + std::to_string(i) + "]";
+      d.num(r + ".x", oa.rotations[i].x, ob.rotations[i].x);
+      d.num(r + ".y", oa.rotations[i].y, ob.rotations[i].y);
+      d.num(r + ".z", oa.rotations[i].z, ob.rotations[i].z);
+      d.num(r + ".w", oa.rotations[i].w, ob.rotations[i].w);
+    }
+  }
+  d.same(w + ".orientation.interpolation", oa.interpolation, ob.interpolation);
+  d.pairs(w + ".roll", a.roll, b.roll);
+  if (a.scale.size() != b.scale.size()) {
+    d.note(w + ".scale", "sizes differ");
+  } else {
+    for (std::size_t i = 0; i < a.scale.size(); ++i) {
+      d.num(w + ".scale[" + std::to_string(i) + "].first", a.scale[i].first, b.scale[i].first);
+      d.vec(w + ".scale[" + std::to_string(i) + "].second", a.scale[i].second, b.scale[i].second);
+    }
+  }
+  d.same(w + ".has_camera", a.has_camera, b.has_camera);
+  d.num(w + ".camera.yfov", a.camera.yfov, b.camera.yfov);
+  d.num(w + ".camera.znear", a.camera.znear, b.camera.znear);
+  d.num(w + ".camera.zfar", a.camera.zfar, b.camera.zfar);
+  d.pairs(w + ".camera.yfov_keys", a.camera.yfov_keys, b.camera.yfov_keys);
+}
+
+glm::dquat random_unit_quat(Random& rng) {
+  for (;;) {
+    const double x = uniform(rng, -1, 1), y = uniform(rng, -1, 1), z = uniform(rng, -1, 1), w = uniform(rng, -1, 1);
+    const double n = std::sqrt(x * x + y * y + z * z + w * w);
+    if (n > 0.1 && n <= 1.0) return glm::dquat(w / n, x / n, y / n, z / n);
+  }
+}
+
+// k sorted distinct distances in [0, length] (k <= 1 when the length is 0).
+std::vector<double> random_distances(Random& rng, double length, int k) {
+  std::vector<double> d;
+  if (length <= 0.0) {
+    if (k > 0) d.push_back(0.0);
+    return d;
+  }
+  double at = 0.0;
+  for (int i = 0; i < k; ++i) {
+    at += uniform(rng, 0.0, length / k);
+    if (i == 0 && uniform_int(rng, 0, 3) == 0) at = 0.0;  // sometimes exactly at the start
+    if (!d.empty() && !(at > d.back())) continue;
+    d.push_back(at);
+  }
+  if (!d.empty() && uniform_int(rng, 0, 3) == 0) d.back() = length;  // sometimes exactly at the end
+  if (d.size() >= 2 && !(d.back() > d[d.size() - 2])) d.pop_back();
+  return d;
+}
+
+}  // namespace
+
+// PATHRAIL_TEST_DATA is the calling folder's data/ (tests/json/data), so name tests/data directly.
+std::string fixture_path(const std::string& name) { return std::string(PATHRAIL_SOURCE_DIR) + "/tests/data/rails/" + name; }
+
+std::string fixture_text(const std::string& name) {
+  std::ifstream in(fixture_path(name), std::ios::binary);
+  REQUIRE_MESSAGE(in.good(), "missing fixture ", fixture_path(name));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string difference(const RailFile& a, const RailFile& b) {
+  Diff d;
+  if (a.paths.size() != b.paths.size()) d.note("paths", "counts differ");
+  if (a.rails.size() != b.rails.size()) d.note("rails", "counts differ");
+  for (std::size_t i = 0; i < a.paths.size() && i < b.paths.size(); ++i)
+    compare_path(d, "paths[" + std::to_string(i) + "]", a.paths[i], b.paths[i]);
+  for (std::size_t i = 0; i < a.rails.size() && i < b.rails.size(); ++i)
+    compare_rail(d, "rails[" + std::to_string(i) + "]", a.rails[i], b.rails[i]);
+  return d.first;
+}
+
+Failure expect_error(const std::string& text, ErrorCode code, const std::string& location,
+                    const JsonReadOptions& options) {
+  ImportReport report;
+  const Result<RailFile> r = read_rail_json(text, options, &report);
+  INFO("text: ", text.size() > 2000 ? text.substr(0, 2000) + "..." : text);
+  REQUIRE_FALSE(r.ok());
+  const Status s = r.status();
+  INFO("status: ", s.to_string(), " (", error_code_name(s.code()), ")");
+  CHECK(error_code_name(s.code()) == std::string(error_code_name(code)));
+  CHECK(s.location() == location);
+  CHECK_FALSE(s.message().empty());
+  CHECK(report.warnings.empty());  // all-or-nothing: nothing is reported on failure
+  return Failure{s};
+}
+
+RailFile expect_ok(const std::string& text, ImportReport* report, const JsonReadOptions& options) {
+  Result<RailFile> r = read_rail_json(text, options, report);
+  INFO("text: ", text.size() > 2000 ? text.substr(0, 2000) + "..." : text);
+  INFO("status: ", r.status().to_string());
+  REQUIRE(r.ok());
+  return std::move(r).value();
+}
+
+std::string document(const std::string& paths, const std::string& rails) {
+  return "{\"pathrail\": 1, \"paths\": [" + paths + "], \"rails\": [" + rails + "]}";
+}
+
+std::string line_path(const std::string& name) {
+  return "{\"name\": \"" + name + "\", \"kind\": \"linear\", \"points\": [[0, 0, 0], [5, 0, 0], [10, 0, 0]]}";
+}
+
+std::string check_round_trip(const RailFile& file) {
+  const Result<std::string> written = write_rail_json(file);
+  INFO("write: ", written.status().to_string());
+  REQUIRE(written.ok());
+  const std::string& text = written.value();
+  INFO("text:\n", text.size() > 4000 ? text.substr(0, 4000) + "..." : text);
+  const Result<RailFile> read = read_rail_json(text);
+  INFO("read: ", read.status().to_string());
+  REQUIRE(read.ok());
+  const std::string diff = difference(file, read.value());
+  INFO("first difference: ", diff);
+  CHECK(diff.empty());
+  const Result<std::string> again = write_rail_json(read.value());
+  REQUIRE(again.ok());
+  CHECK(again.value() == text);
+  return text;
+}
+
+RawRail random_rail(Random& rng, const std::string& name, const std::string& path_name, const BakedPath& path,
+                    const std::string& other_rail) {
+  RawRail r;
+  r.name = name;
+  r.path = path_name;
+  const double length = path.length();
+  const bool step = path.kind() == PathKind::kStep;
+  const int mode = step ? 0 : uniform_int(rng, 0, 3);
+  r.timing.mode = static_cast<TimingMode>(mode);
+  switch (r.timing.mode) {
+    case TimingMode::kKeys: break;
+    case TimingMode::kSpeed: r.timing.speed = uniform(rng, 0.01, 100.0); break;
+    case TimingMode::kDuration: {
+      r.timing.duration = uniform(rng, 0.01, 100.0);
+      const char* names[] = {"linear", "smoothstep", "ease-in", "ease-out", "ease-in-out"};
+      const int e = uniform_int(rng, 0, 5);
+      if (e < 5) {
+        REQUIRE(parse_ease_name(names[e], &r.timing.ease));
+      } else {
+        r.timing.ease.kind = Ease::Kind::kCubicBezier;
+        r.timing.ease.bezier = {uniform(rng, 0, 1), uniform(rng, -2, 2), uniform(rng, 0, 1), uniform(rng, -2, 2)};
+        r.timing.ease.name.clear();
+      }
+      break;
+    }
+    case TimingMode::kDistanceKeys: {
+      const int k = uniform_int(rng, 2, 6);
+      double t = uniform(rng, -3, 3), d = 0.0;
+      for (int i = 0; i < k; ++i) {
+        r.timing.distance_keys.emplace_back(t, d);
+        t += uniform(rng, 0.01, 2.0);
+        if (uniform_int(rng, 0, 4) != 0) d = std::fmin(length, d + uniform(rng, 0.0, length / k));
+      }
+      break;
+    }
+  }
+  if (uniform_int(rng, 0, 2) == 0) {
+    r.timing.start = uniform(rng, -10, 10);
+    r.timing.start_given = true;
+  }
+  r.wrap = static_cast<WrapMode>(uniform_int(rng, 0, 2));
+  RailOrientation& o = r.orientation;
+  o.mode = static_cast<OrientationMode>(uniform_int(rng, 0, 3));
+  o.forward = static_cast<ForwardAxis>(uniform_int(rng, 0, 5));
+  if (o.mode != OrientationMode::kKeys && uniform_int(rng, 0, 1)) {
+    o.up = random_point(rng, 1.0);
+    if (o.up == glm::dvec3(0.0)) o.up = glm::dvec3(0, 0, 1);
+  }
+  if (o.mode == OrientationMode::kLookAt) {
+    if (!other_rail.empty() && uniform_int(rng, 0, 1)) {
+      o.target_rail = other_rail;
+    } else {
+      o.has_target = true;
+      o.target = random_point(rng, 100.0);
+    }
+  }
+  if (o.mode == OrientationMode::kKeys) {
+    const std::size_t knots = path.knots().size();
+    for (std::size_t i = 0; i < knots; ++i) o.rotations.push_back(random_unit_quat(rng));
+    if (path.closed() && knots >= 2) o.rotations.back() = o.rotations.front();
+    o.interpolation = static_cast<RotationInterpolation>(uniform_int(rng, 0, 1));
+  }
+  for (double d : random_distances(rng, length, uniform_int(rng, 0, 4))) r.roll.emplace_back(d, uniform(rng, -7, 7));
+  for (double d : random_distances(rng, length, uniform_int(rng, 0, 3))) r.scale.emplace_back(d, random_point(rng, 3.0));
+  if (uniform_int(rng, 0, 1)) {
+    r.has_camera = true;
+    r.camera.yfov = uniform(rng, 0.1, 3.0);
+    r.camera.znear = uniform(rng, 0.001, 1.0);
+    r.camera.zfar = r.camera.znear + uniform(rng, 1.0, 1e5);
+    for (double d : random_distances(rng, length, uniform_int(rng, 0, 3))) r.camera.yfov_keys.emplace_back(d, uniform(rng, 0.1, 3.0));
+  }
+  return r;
+}
+
+}  // namespace pathrail_test

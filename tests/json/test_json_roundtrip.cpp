@@ -1,0 +1,219 @@
+// Reading the documented examples field by field, and write -> read round trips that must give
+// back every double bit for bit: the DESIGN.md example, a file with every field, awkward doubles,
+// and seeded random paths of every kind with random rails.
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+#include "json_test_helpers.hpp"
+#include "pathrail/path_builder.hpp"
+#include "random_paths.hpp"
+
+using namespace pathrail;
+using namespace pathrail_test;
+
+TEST_SUITE("JsonRoundTrip") {
+  TEST_CASE("json: the DESIGN.md example reads as documented") {
+    ImportReport report;
+    const RailFile file = expect_ok(fixture_text("design_example.json"), &report);
+    CHECK(report.warnings.empty());
+    REQUIRE(file.paths.size() == 4);
+    REQUIRE(file.rails.size() == 1);
+    const RawPath& track = file.paths[0];
+    CHECK(track.name == "track");
+    CHECK(track.kind == PathKind::kCatmullRom);
+    CHECK(track.alpha == 0.5);
+    CHECK(track.alpha_given);
+    CHECK_FALSE(track.closed);
+    CHECK(track.dimensions == 3);
+    REQUIRE(track.points.size() == 4);
+    CHECK(track.points[1] == glm::dvec3(4, 0, 1));
+    const RawPath& timed = file.paths[1];
+    CHECK_FALSE(timed.alpha_given);
+    CHECK(timed.times == std::vector<double>{0, 1.5, 3});
+    CHECK(file.paths[2].kind == PathKind::kHermite);
+    CHECK(file.paths[2].tangents[1] == glm::dvec3(1, -1, 0));
+    CHECK(file.paths[3].kind == PathKind::kBezier);
+    const RawRail& camera = file.rails[0];
+    CHECK(camera.name == "camera");
+    CHECK(camera.path == "track");
+    CHECK(camera.timing.mode == TimingMode::kSpeed);
+    CHECK(camera.timing.speed == 2.0);
+    CHECK(camera.wrap == WrapMode::kClamp);
+    CHECK(camera.orientation.mode == OrientationMode::kRmf);
+    CHECK(camera.orientation.up == glm::dvec3(0, 1, 0));
+    CHECK(camera.orientation.forward == ForwardAxis::kNegZ);
+    REQUIRE(camera.roll.size() == 2);
+    CHECK(camera.roll[1] == std::pair<double, double>(6.0, 0.3));
+    CHECK(camera.has_camera);
+    CHECK(camera.camera.yfov == 0.8);
+    CHECK(camera.camera.znear == 0.1);
+    CHECK(camera.camera.zfar == 1000.0);
+    CHECK(file.find_path("timed") == &file.paths[1]);
+    CHECK(file.find_path("nope") == nullptr);
+    CHECK(file.find_rail("camera") == &file.rails[0]);
+    CHECK(file.find_rail("track") == nullptr);
+    check_round_trip(file);
+  }
+
+  TEST_CASE("json: a file with every field reads and round-trips") {
+    ImportReport report;
+    const RailFile file = expect_ok(fixture_text("every_field.json"), &report);
+    CHECK(report.warnings.empty());
+    REQUIRE(file.paths.size() == 8);
+    REQUIRE(file.rails.size() == 9);
+    const RawPath& cr = *file.find_path("cr");
+    CHECK(cr.alpha == 1.0);
+    CHECK(cr.tension == 0.25);
+    CHECK(cr.ends == EndMode::kClamp);
+    const RawPath& pairs = *file.find_path("h-pairs");
+    CHECK(pairs.dimensions == 2);
+    CHECK(pairs.points[2] == glm::dvec3(2, 1, 0));
+    CHECK(pairs.in_tangents.size() == 3);
+    CHECK(pairs.out_tangents[0] == glm::dvec3(1, 0, 0));
+    const RawPath& rule = *file.find_path("h-rule");
+    CHECK(rule.tension == 0.75);
+    CHECK(rule.ends == EndMode::kClamp);
+    CHECK(file.find_path("bez-loop")->closed);
+
+    const RawRail& flyby = *file.find_rail("flyby");
+    CHECK(flyby.timing.mode == TimingMode::kDuration);
+    CHECK(flyby.timing.duration == 12.5);
+    CHECK(flyby.timing.ease.kind == Ease::Kind::kCubicBezier);
+    CHECK(flyby.timing.ease.name == "ease-in-out");
+    CHECK(flyby.timing.ease.bezier == std::array<double, 4>{0.42, 0.0, 0.58, 1.0});
+    CHECK(flyby.timing.start == 1.0);
+    CHECK(flyby.timing.start_given);
+    CHECK(flyby.wrap == WrapMode::kPingPong);
+    CHECK(flyby.orientation.mode == OrientationMode::kTangent);
+    CHECK(flyby.orientation.up == glm::dvec3(0, 0, 1));
+    CHECK(flyby.orientation.forward == ForwardAxis::kPosZ);
+    CHECK(flyby.scale[1].second == glm::dvec3(2, 2, 2));
+    CHECK(flyby.camera.yfov_keys[1] == std::pair<double, double>(4, 1.1));
+    const RawRail& custom = *file.find_rail("custom-ease");
+    CHECK(custom.timing.ease.kind == Ease::Kind::kCubicBezier);
+    CHECK(custom.timing.ease.name.empty());
+    CHECK(custom.timing.ease.bezier == std::array<double, 4>{0.25, 0.1, 0.25, 1.0});
+    CHECK(file.find_rail("smooth")->timing.ease.kind == Ease::Kind::kSmoothstep);
+    CHECK(file.find_rail("runner")->wrap == WrapMode::kLoop);
+    const RawRail& watcher = *file.find_rail("watcher");
+    CHECK(watcher.timing.distance_keys.size() == 4);
+    CHECK(watcher.orientation.target_rail == "runner");
+    CHECK_FALSE(watcher.orientation.has_target);
+    const RawRail& gazer = *file.find_rail("gazer");
+    CHECK(gazer.orientation.has_target);
+    CHECK(gazer.orientation.target == glm::dvec3(0, 10, 0));
+    CHECK(gazer.orientation.forward == ForwardAxis::kNegX);
+    const RawRail& spinner = *file.find_rail("spinner");
+    CHECK(spinner.orientation.interpolation == RotationInterpolation::kCubic);
+    REQUIRE(spinner.orientation.rotations.size() == 3);
+    CHECK(file.find_rail("stepper")->timing.start == -2.0);
+    const RawRail& def = *file.find_rail("default");
+    CHECK(def.timing.mode == TimingMode::kKeys);
+    CHECK_FALSE(def.timing.start_given);
+    CHECK_FALSE(def.has_camera);
+    check_round_trip(file);
+  }
+
+  TEST_CASE("json: quaternions are [x, y, z, w] in the file, whatever glm's storage order") {
+    const std::string text = document(line_path(),
+                                      R"({"name": "r", "path": "line", "orientation": {"mode": "keys",
+                                          "rotations": [[0.1, 0.2, 0.3, 0.9273618495495703], [0, 0, 0, 1], [0, 0, 1, 0]]}})");
+    const RailFile file = expect_ok(text);
+    const glm::dquat& q = file.rails[0].orientation.rotations[0];
+    CHECK(q.x == 0.1);
+    CHECK(q.y == 0.2);
+    CHECK(q.z == 0.3);
+    CHECK(q.w == 0.9273618495495703);
+    const std::string written = check_round_trip(file);
+    CHECK(written.find("[0.1, 0.2, 0.3, 0.9273618495495703]") != std::string::npos);
+  }
+
+  TEST_CASE("json: output format: 2-space indent, number arrays on one line, floats always look like floats") {
+    RailFile file;
+    RawPath p;
+    p.name = "flat";
+    p.kind = PathKind::kLinear;
+    p.dimensions = 2;
+    p.points = {{0, 0, 0}, {1, 0.5, 0}, {-0.0, 1e21, 0}};
+    file.paths.push_back(p);
+    const std::string text = check_round_trip(file);
+    const std::string expected =
+        "{\n"
+        "  \"pathrail\": 1,\n"
+        "  \"paths\": [\n"
+        "    {\n"
+        "      \"name\": \"flat\",\n"
+        "      \"kind\": \"linear\",\n"
+        "      \"points\": [\n"
+        "        [0.0, 0.0],\n"
+        "        [1.0, 0.5],\n"
+        "        [-0.0, 1e+21]\n"
+        "      ]\n"
+        "    }\n"
+        "  ],\n"
+        "  \"rails\": []\n"
+        "}\n";
+    CHECK(text == expected);
+    const RailFile back = expect_ok(text);
+    CHECK(std::signbit(back.paths[0].points[2].x));
+  }
+
+  TEST_CASE("json: awkward doubles come back bit for bit") {
+    const double values[] = {0.1,
+                             0.1 + 0.2,
+                             1.0 / 3.0,
+                             -0.0,
+                             5e-324,
+                             DBL_MIN,
+                             std::nextafter(DBL_MIN, 0.0),
+                             DBL_MAX,
+                             -DBL_MAX,
+                             std::nextafter(1.0, 2.0),
+                             std::nextafter(1.0, 0.0),
+                             9007199254740993.0,
+                             1e15,
+                             123456789012345678.0,
+                             1e-7,
+                             -2.5e-300};
+    RailFile file;
+    RawPath p;
+    p.name = "odd";
+    p.kind = PathKind::kLinear;
+    for (double v : values) p.points.push_back({v, -v, v * 0.5});
+    file.paths.push_back(p);
+    check_round_trip(file);
+  }
+
+  TEST_CASE("json: random paths of every kind, with random rails, round-trip bit for bit") {
+    Random rng(0x5EED0001);
+    const int per_kind = property_count(60);
+    const PathKind kinds[] = {PathKind::kCatmullRom, PathKind::kHermite, PathKind::kBezier,
+                              PathKind::kBSpline,    PathKind::kLinear,  PathKind::kStep};
+    int cases = 0;
+    for (PathKind kind : kinds) {
+      for (int c = 0; c < per_kind; ++c) {
+        RailFile file;
+        RawPath path = random_raw_path(rng, kind, 1, 8);
+        path.name = "p";
+        if (kind != PathKind::kBSpline && uniform_int(rng, 0, 4) == 0) {
+          // Some 2D paths (z = 0 in points and tangents).
+          path.dimensions = 2;
+          for (auto* list : {&path.points, &path.tangents, &path.in_tangents, &path.out_tangents})
+            for (glm::dvec3& v : *list) v.z = 0.0;
+        }
+        if (!path.validate().ok()) continue;  // e.g. a closed path made too short by the generator
+        Result<BakedPath> baked = build_path(path);
+        REQUIRE(baked.ok());
+        file.paths.push_back(path);
+        file.rails.push_back(random_rail(rng, "a", "p", baked.value(), "b"));
+        file.rails.push_back(random_rail(rng, "b", "p", baked.value(), "a"));
+        CAPTURE(c);
+        CAPTURE(path_kind_name(kind));
+        check_round_trip(file);
+        ++cases;
+      }
+    }
+    CHECK(cases >= 5 * per_kind);
+  }
+}

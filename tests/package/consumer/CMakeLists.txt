@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(pathrail_consumer LANGUAGES CXX)
+find_package(pathrail CONFIG REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pathrail::runtime pathrail::json)

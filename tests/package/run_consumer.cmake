@@ -1,0 +1,28 @@
+# Installs the pathrail build at PATHRAIL_BUILD into WORK/prefix, then configures, builds and runs
+# the consumer project against it with find_package(pathrail CONFIG REQUIRED).
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "failed (${result}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(LAST_OUTPUT "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+set(_config ${CONFIG})
+if(NOT _config)
+  set(_config RelWithDebInfo)
+endif()
+run(${CMAKE_COMMAND} --install ${PATHRAIL_BUILD} --prefix ${WORK}/prefix --config ${_config})
+set(_flags "")
+if(SANITIZE)
+  set(_flags "-fsanitize=${SANITIZE}")
+endif()
+run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK}/build -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=${_config} "-DCMAKE_CXX_FLAGS=${_flags}")
+run(${CMAKE_COMMAND} --build ${WORK}/build)
+run(${WORK}/build/consumer)
+if(NOT LAST_OUTPUT MATCHES "length 3")
+  message(FATAL_ERROR "unexpected consumer output: ${LAST_OUTPUT}")
+endif()
+message(STATUS "consumer ran: ${LAST_OUTPUT}")

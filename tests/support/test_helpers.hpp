@@ -1,0 +1,82 @@
+// Helpers shared by the test suites: approximate comparisons with explicit tolerances, an assert
+// guard, and the property-test count scaled by PATHRAIL_PROPERTY_SCALE.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include <doctest/doctest.h>
+#include <glm/glm.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "pathrail/assert.hpp"
+
+namespace pathrail_test {
+
+/// The deterministic generator every property test uses (same numbers on every platform).
+using Random = std::mt19937_64;
+
+/// Uniform double in [lo, hi) built from raw bits, so it is identical across standard libraries.
+inline double uniform(Random& rng, double lo, double hi) {
+  const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return lo + (hi - lo) * unit;
+}
+inline int uniform_int(Random& rng, int lo, int hi_inclusive) {
+  return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi_inclusive - lo + 1));
+}
+
+/// How many random cases a property test runs: `base` times PATHRAIL_PROPERTY_SCALE (default 1).
+int property_count(int base);
+
+/// Counts PATHRAIL_ASSERT failures; while an AssertGuard is alive, they are expected, not failures.
+void note_assert();
+int asserts_expected();
+int asserts_seen();
+class AssertGuard {
+ public:
+  AssertGuard();
+  ~AssertGuard();
+  /// Asserts that fired since this guard was made.
+  int fired() const;
+
+ private:
+  int start_;
+};
+
+inline double max_abs_diff(const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 d = glm::abs(a - b);
+  return std::fmax(d.x, std::fmax(d.y, d.z));
+}
+inline std::string to_string(const glm::dvec3& v) {
+  return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+}
+
+}  // namespace pathrail_test
+
+/// Checks |a - b| <= tol componentwise, printing both vectors on failure.
+#define CHECK_VEC3_NEAR(a, b, tol)                                                          \
+  do {                                                                                      \
+    const glm::dvec3 check_a_ = (a), check_b_ = (b);                                        \
+    INFO("a = ", pathrail_test::to_string(check_a_), " b = ", pathrail_test::to_string(check_b_)); \
+    CHECK(pathrail_test::max_abs_diff(check_a_, check_b_) <= (tol));                        \
+  } while (false)
+#define REQUIRE_VEC3_NEAR(a, b, tol)                                                        \
+  do {                                                                                      \
+    const glm::dvec3 check_a_ = (a), check_b_ = (b);                                        \
+    INFO("a = ", pathrail_test::to_string(check_a_), " b = ", pathrail_test::to_string(check_b_)); \
+    REQUIRE(pathrail_test::max_abs_diff(check_a_, check_b_) <= (tol));                      \
+  } while (false)
+
+/// Checks two quaternions are the same rotation (q equals -q) within tol per component.
+#define CHECK_QUAT_NEAR(a, b, tol)                                                          \
+  do {                                                                                      \
+    const glm::dquat qa_ = (a), qb_ = (b);                                                  \
+    const double same_ = std::fmax(std::fmax(std::fabs(qa_.x - qb_.x), std::fabs(qa_.y - qb_.y)), \
+                                   std::fmax(std::fabs(qa_.z - qb_.z), std::fabs(qa_.w - qb_.w))); \
+    const double flip_ = std::fmax(std::fmax(std::fabs(qa_.x + qb_.x), std::fabs(qa_.y + qb_.y)), \
+                                   std::fmax(std::fabs(qa_.z + qb_.z), std::fabs(qa_.w + qb_.w))); \
+    CHECK(std::fmin(same_, flip_) <= (tol));                                                \
+  } while (false)
