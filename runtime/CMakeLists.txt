@@ -10,7 +10,12 @@ add_library(pathrail_runtime
   src/path_builder.cpp
   src/baked_path.cpp
   src/continuity.cpp
+  src/arc_length.cpp
   src/bezier_export.cpp
+  src/forward_difference.cpp
+  src/flatten.cpp
+  src/subdivision_curve.cpp
+  src/svg.cpp
   src/detail/arc_length_quadrature.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)

@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(math)
 add_subdirectory(paths)
+add_subdirectory(arclength)
 if(TARGET pathrail_json AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/json/CMakeLists.txt)
   add_subdirectory(json)
 endif()

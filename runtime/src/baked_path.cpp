@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/arc_length_quadrature.hpp"
+
 namespace pathrail {
 
 namespace {
@@ -14,6 +16,29 @@ double wrap_into(double x, double lo, double period) noexcept {
   r -= period * std::floor(r / period);
   if (!(r < period) || r < 0.0) r = 0.0;
   return lo + r;
+}
+
+double norm(const glm::dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+// Size of a segment's control polygon, the scale below which a derivative counts as zero.
+double control_extent(const BezierSegment& s) {
+  return std::max({norm(s.p[1] - s.p[0]), norm(s.p[2] - s.p[1]), norm(s.p[3] - s.p[2]), norm(s.p[3] - s.p[0])});
+}
+
+// Direction of travel on one segment at u: the first derivative or, where it vanishes, the next
+// non-zero term of the hodograph (the second derivative looking ahead, its negative arriving at
+// u = 1, then the third). Zero if the segment is constant.
+glm::dvec3 segment_direction(const BezierSegment& s, double u) {
+  const double tiny = 1e-12 * control_extent(s);
+  if (!(tiny > 0.0)) return glm::dvec3(0.0);
+  const SegmentDerivatives d = evaluate_derivatives(s, u);
+  double length = norm(d.d1);
+  if (length > tiny) return d.d1 / length;
+  length = norm(d.d2);
+  if (length > tiny) return (u >= 1.0 ? -1.0 : 1.0) * d.d2 / length;
+  length = norm(d.d3);
+  if (length > tiny) return d.d3 / length;
+  return glm::dvec3(0.0);
 }
 
 }  // namespace
@@ -64,6 +89,75 @@ SegmentLocation BakedPath::locate_param(double param) const noexcept {
 
 double BakedPath::param_of(SegmentLocation at) const noexcept {
   return static_cast<double>(at.segment) + at.u;
+}
+
+SegmentLocation BakedPath::locate_distance(double distance) const noexcept {
+  const double total = length();
+  if (closed_ && total > 0.0) distance = std::isfinite(distance) ? wrap_into(distance, 0.0, total) : 0.0;
+  SegmentLocation at;
+  arc_.locate(distance, &at.segment, &at.u);
+  return at;
+}
+
+SegmentLocation BakedPath::locate_distance(double distance, DistanceCursor* cursor) const noexcept {
+  const double total = length();
+  if (closed_ && total > 0.0) distance = std::isfinite(distance) ? wrap_into(distance, 0.0, total) : 0.0;
+  SegmentLocation at;
+  arc_.locate(distance, cursor, &at.segment, &at.u);
+  return at;
+}
+
+SegmentLocation BakedPath::locate_distance_exact(double distance) const noexcept {
+  const double total = length();
+  if (closed_ && total > 0.0) distance = std::isfinite(distance) ? wrap_into(distance, 0.0, total) : 0.0;
+  SegmentLocation at;
+  arc_.locate_exact(distance, segments_, &at.segment, &at.u);
+  return at;
+}
+
+double BakedPath::distance_of(SegmentLocation at) const noexcept {
+  if (segments_.empty()) return 0.0;
+  const std::vector<double>& knots = arc_.knot_distances();
+  if (at.u <= 0.0) return knots[at.segment];
+  if (at.u >= 1.0) return knots[at.segment + 1];
+  if (kind_ == PathKind::kStep) return knots[at.segment];
+  const double partial = detail::segment_arc_length(segments_[at.segment], 1e-13, 0.0, at.u);
+  return std::min(knots[at.segment] + partial, knots[at.segment + 1]);
+}
+
+glm::dvec3 BakedPath::unit_tangent(SegmentLocation at) const noexcept {
+  const std::size_t n = segments_.size();
+  if (n == 0 || kind_ == PathKind::kStep) return glm::dvec3(0.0);
+  glm::dvec3 t = segment_direction(segments_[at.segment], at.u);
+  if (t != glm::dvec3(0.0)) return t;
+  // A segment that does not move: borrow the direction from the nearest segment that does, ahead
+  // first (wrapping on a closed path), then behind.
+  for (std::size_t k = 1; k < n; ++k) {
+    if (at.segment + k < n || closed_) {
+      t = segment_direction(segments_[(at.segment + k) % n], 0.0);
+      if (t != glm::dvec3(0.0)) return t;
+    }
+    if (at.segment >= k || closed_) {
+      t = segment_direction(segments_[(at.segment + n - k) % n], 1.0);
+      if (t != glm::dvec3(0.0)) return t;
+    }
+  }
+  return glm::dvec3(0.0);
+}
+
+PathPoint BakedPath::evaluate_distance(double distance) const noexcept {
+  const SegmentLocation at = locate_distance(distance);
+  const SegmentDerivatives d = derivatives(at);
+  PathPoint p;
+  p.position = d.position;
+  p.d1 = unit_tangent(at);
+  const double speed2 = d.d1.x * d.d1.x + d.d1.y * d.d1.y + d.d1.z * d.d1.z;
+  if (speed2 > 0.0 && kind_ != PathKind::kStep) {
+    const double along = d.d2.x * p.d1.x + d.d2.y * p.d1.y + d.d2.z * p.d1.z;
+    const glm::dvec3 k = (d.d2 - along * p.d1) / speed2;
+    if (std::isfinite(k.x + k.y + k.z)) p.d2 = k;
+  }
+  return p;
 }
 
 double BakedPath::time_of(SegmentLocation at) const noexcept {

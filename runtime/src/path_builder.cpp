@@ -6,7 +6,6 @@
 #include <cmath>
 #include <vector>
 
-#include "detail/arc_length_quadrature.hpp"
 
 namespace pathrail {
 
@@ -21,12 +20,8 @@ class PathBuilderAccess {
     path.has_times_ = !raw.times.empty();
     path.dimensions_ = raw.dimensions;
     path.final_value_ = final_value;
-    path.cumulative_lengths_.assign(1, 0.0);
-    for (const BezierSegment& s : segments) {
-      const double length =
-          raw.kind == PathKind::kStep ? 0.0 : detail::segment_arc_length(s, options.length_tolerance);
-      path.cumulative_lengths_.push_back(path.cumulative_lengths_.back() + length);
-    }
+    // Step segments are constant, so their table is all zero lengths: a step path does not travel.
+    path.arc_ = ArcLengthTable(segments, options.arc_length);
     path.segments_ = std::move(segments);
     path.knots_ = std::move(knots);
     return path;

@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "pathrail/arc_length.hpp"
 #include "pathrail/bezier.hpp"
 #include "pathrail/raw_path.hpp"
 
@@ -55,9 +56,11 @@ class BakedPath {
   double end_time() const noexcept { return knots_.back(); }
 
   /// Total arc length in world units (0 for a step path: it jumps, it does not travel).
-  double length() const noexcept { return cumulative_lengths_.back(); }
+  double length() const noexcept { return arc_.length(); }
   /// Arc length from the start to each knot (n + 1 values, first 0).
-  const std::vector<double>& cumulative_lengths() const noexcept { return cumulative_lengths_; }
+  const std::vector<double>& cumulative_lengths() const noexcept { return arc_.knot_distances(); }
+  /// The baked distance -> (segment, u) map.
+  const ArcLengthTable& arc_length_table() const noexcept { return arc_; }
 
   /// The first and the final position (a step path's final key, a closed path's start).
   glm::dvec3 start_point() const noexcept;
@@ -70,9 +73,24 @@ class BakedPath {
   /// Path time -> (segment, u), time mapping linearly to u inside each segment. Same rules as
   /// locate_param over [start_time(), end_time()]: a knot time is u = 0 of the segment it starts.
   SegmentLocation locate_time(double time) const noexcept;
-  /// The global parameter and the path time of a location.
+  /// Distance along the path (world units) -> location, through the baked table (relative speed
+  /// error below its tolerance, default 1e-6). Open paths clamp to [0, length()]; closed paths wrap
+  /// by floor-modulo the length. 0 is the start exactly, length() the end exactly (the start again
+  /// on a closed path), each knot's cumulative distance u = 0 of its segment. NaN maps to 0.
+  SegmentLocation locate_distance(double distance) const noexcept;
+  /// The same with a caller-held cursor: O(1) for frame-to-frame sampling.
+  SegmentLocation locate_distance(double distance, DistanceCursor* cursor) const noexcept;
+  /// The same refined by a safeguarded Newton step (about 1e-9 relative speed error; several
+  /// times the cost).
+  SegmentLocation locate_distance_exact(double distance) const noexcept;
+  /// Ratio in [0, 1] of the length -> location (ratio * length(), then as locate_distance).
+  SegmentLocation locate_ratio(double ratio) const noexcept { return locate_distance(ratio * length()); }
+
+  /// The global parameter, the path time, and the distance from the start (by adaptive quadrature,
+  /// about 1e-13 relative) of a location.
   double param_of(SegmentLocation at) const noexcept;
   double time_of(SegmentLocation at) const noexcept;
+  double distance_of(SegmentLocation at) const noexcept;
 
   /// Position at a location (a step path gives the key being held; its final key at the very end).
   glm::dvec3 position(SegmentLocation at) const noexcept;
@@ -83,6 +101,13 @@ class BakedPath {
   PathPoint evaluate_param(double param) const noexcept;
   /// Position and derivatives with respect to path time in seconds (d/dt = d/du / segment duration).
   PathPoint evaluate_time(double time) const noexcept;
+  /// Position and derivatives with respect to distance: d1 is the unit tangent, d2 the curvature
+  /// vector, d3 zero. Where the speed is zero (a repeated point), the tangent falls back to the
+  /// next non-zero derivative, or to a neighbouring segment's, and d2 is zero; never NaN.
+  PathPoint evaluate_distance(double distance) const noexcept;
+  /// Unit tangent (direction of increasing distance) at a location; the same fallbacks as above;
+  /// (0, 0, 0) only for a path that never moves.
+  glm::dvec3 unit_tangent(SegmentLocation at) const noexcept;
 
  private:
   friend class PathBuilderAccess;
@@ -93,7 +118,7 @@ class BakedPath {
   int dimensions_ = 3;
   std::vector<BezierSegment> segments_;
   std::vector<double> knots_{0.0};
-  std::vector<double> cumulative_lengths_{0.0};
+  ArcLengthTable arc_;
   glm::dvec3 final_value_{0.0};  // the step path's last key (and the single-key step's value)
 };
 

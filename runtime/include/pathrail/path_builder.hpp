@@ -1,6 +1,6 @@
 // build_path(): RawPath -> BakedPath. Validates first (RawPath::validate); after that, building
 // cannot fail. Every kind but step becomes piecewise cubic Bézier exactly (G_bezier = M_bezier^-1
-// M G for any cubic basis M), and the arc length of each segment is integrated.
+// M G for any cubic basis M), and the arc-length table is baked.
 #pragma once
 
 #include "pathrail/baked_path.hpp"
@@ -11,8 +11,9 @@ namespace pathrail {
 
 /// Options for building. Defaults suit paths in metres from millimetres to kilometres.
 struct BuildOptions {
-  /// Relative accuracy of each segment's arc length (adaptive Gauss-Legendre). Default 1e-12.
-  double length_tolerance = 1e-12;
+  /// The distance -> (segment, u) table: its relative speed-error tolerance (default 1e-6) and the
+  /// cap on sub-intervals per segment. Segment lengths themselves are integrated to 1e-13.
+  ArcLengthOptions arc_length;
 };
 
 /// Validates `raw` and bakes it. The error's location is relative to the path ("points/3").

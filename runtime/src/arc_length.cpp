@@ -1,0 +1,247 @@
+#include "pathrail/arc_length.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/arc_length_quadrature.hpp"
+
+namespace pathrail {
+
+namespace {
+
+double norm(const glm::dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+// Relative accuracy of each sub-interval's length; far below any speed tolerance, so cumulative
+// distances are exact for practical purposes.
+constexpr double kLengthTolerance = 1e-13;
+// Check points (in sigma) where the build measures the speed error of an interpolant.
+constexpr double kChecks[] = {0.0625, 0.1875, 0.3125, 0.4375, 0.5625, 0.6875, 0.8125, 0.9375};
+
+struct Fit {
+  double a[5];  // h(sigma) = a0 sigma + a1 sigma^2 + ... + a4 sigma^5, h(0) = 0, h(1) = 1
+};
+
+double h_value(const Fit& f, double s) {
+  return s * (f.a[0] + s * (f.a[1] + s * (f.a[2] + s * (f.a[3] + s * f.a[4]))));
+}
+double h_slope(const Fit& f, double s) {
+  return f.a[0] + s * (2.0 * f.a[1] + s * (3.0 * f.a[2] + s * (4.0 * f.a[3] + s * 5.0 * f.a[4])));
+}
+
+// Monotone cubic: end slopes clamped to [0, 3] (Fritsch-Carlson), so h' >= 0 on [0, 1].
+Fit cubic_fit(double m0, double m1) {
+  m0 = std::clamp(std::isfinite(m0) ? m0 : 3.0, 0.0, 3.0);
+  m1 = std::clamp(std::isfinite(m1) ? m1 : 3.0, 0.0, 3.0);
+  return {{m0, 3.0 - 2.0 * m0 - m1, m0 + m1 - 2.0, 0.0, 0.0}};
+}
+
+// Quintic Hermite with h(0) = 0, h(1) = 1, slopes m0, m1 and second derivatives k0, k1.
+Fit quintic_fit(double m0, double m1, double k0, double k1) {
+  const double a = 1.0 - m0 - 0.5 * k0;
+  const double b = m1 - m0 - k0;
+  const double c = k1 - k0;
+  return {{m0, 0.5 * k0, 10.0 * a - 4.0 * b + 0.5 * c, -15.0 * a + 7.0 * b - c, 6.0 * a - 3.0 * b + 0.5 * c}};
+}
+
+struct Builder {
+  const BezierSegment& seg;
+  double tolerance;
+  int max_depth;
+  std::vector<double>& starts;
+  std::vector<double>& lengths;  // per emitted sub-interval
+  std::vector<double>& u0s;
+  std::vector<Fit>& fits;
+  double max_error = 0.0;
+
+  // Speed and its derivative d|p'|/du at u.
+  void speed(double u, double* v, double* dv) const {
+    const SegmentDerivatives d = evaluate_derivatives(seg, u);
+    *v = norm(d.d1);
+    *dv = *v > 0.0 ? (d.d1.x * d.d2.x + d.d1.y * d.d2.y + d.d1.z * d.d2.z) / *v : 0.0;
+  }
+
+  // Largest |speed error| of `fit` over the check points; infinity if it turns back.
+  double error_of(const Fit& fit, double ua, double du, double ds) const {
+    double worst = 0.0;
+    for (double sigma : kChecks) {
+      const double slope = h_slope(fit, sigma);
+      if (!(slope >= 0.0)) return INFINITY;
+      const double u = ua + du * h_value(fit, sigma);
+      double v, dv;
+      speed(u, &v, &dv);
+      worst = std::max(worst, std::fabs(v * slope * du / ds - 1.0));
+    }
+    return worst;
+  }
+
+  void build(double ua, double ub, double s_start, double length, int depth) {
+    const double du = ub - ua;
+    double va, dva, vb, dvb;
+    speed(ua, &va, &dva);
+    speed(ub, &vb, &dvb);
+    const double m0 = length / (du * va), m1 = length / (du * vb);
+    Fit best = cubic_fit(m0, m1);
+    double error = error_of(best, ua, du, length);
+    const double ratio = va / vb;
+    if (va > 0.0 && vb > 0.0 && ratio >= 1.0 / 3.0 && ratio <= 3.0) {
+      const double k0 = -(length * length / du) * dva / (va * va * va);
+      const double k1 = -(length * length / du) * dvb / (vb * vb * vb);
+      const Fit quintic = quintic_fit(m0, m1, k0, k1);
+      const double quintic_error = error_of(quintic, ua, du, length);
+      if (quintic_error < error) {
+        best = quintic;
+        error = quintic_error;
+      }
+    }
+    // Half the tolerance at the check points leaves room for the error between them.
+    if (error <= 0.5 * tolerance || depth >= max_depth) {
+      starts.push_back(s_start);
+      lengths.push_back(length);
+      u0s.push_back(ua);
+      fits.push_back(best);
+      max_error = std::max(max_error, error);
+      return;
+    }
+    const double um = 0.5 * (ua + ub);
+    const double left = detail::segment_arc_length(seg, kLengthTolerance, ua, um);
+    const double right = detail::segment_arc_length(seg, kLengthTolerance, um, ub);
+    build(ua, um, s_start, left, depth + 1);
+    build(um, ub, s_start + left, right, depth + 1);
+  }
+};
+
+}  // namespace
+
+ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
+  segment_count_ = segments.size();
+  int max_depth = 0;
+  while ((1 << (max_depth + 1)) <= std::max(1, options.max_subintervals_per_segment) && max_depth < 30) ++max_depth;
+  std::vector<double> lengths, u0s;
+  std::vector<Fit> fits;
+  std::vector<std::uint32_t> owners;
+  double cumulative = 0.0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::size_t before = starts_.size();
+    const double length = detail::segment_arc_length(segments[i], kLengthTolerance);
+    if (!(length > 0.0)) {
+      // A segment that does not move: one empty sub-interval, so lookups land on u = 0.
+      starts_.push_back(cumulative);
+      lengths.push_back(0.0);
+      u0s.push_back(0.0);
+      fits.push_back({{0.0, 0.0, 0.0, 0.0, 0.0}});
+    } else {
+      Builder b{segments[i], options.tolerance, max_depth, starts_, lengths, u0s, fits};
+      b.build(0.0, 1.0, cumulative, length, 0);
+      max_speed_error_ = std::max(max_speed_error_, b.max_error);
+      cumulative += length;
+    }
+    owners.resize(starts_.size(), static_cast<std::uint32_t>(i));
+    (void)before;
+    knot_distances_.push_back(cumulative);
+  }
+  total_ = cumulative;
+
+  entries_.resize(starts_.size());
+  for (std::size_t k = 0; k < starts_.size(); ++k) {
+    Subinterval& e = entries_[k];
+    e.segment = owners[k];
+    e.u0 = u0s[k];
+    const bool last_of_segment = k + 1 == starts_.size() || owners[k + 1] != owners[k];
+    const double u1 = last_of_segment ? 1.0 : u0s[k + 1];
+    const double du = lengths[k] > 0.0 ? u1 - e.u0 : 0.0;
+    e.inv_length = lengths[k] > 0.0 ? 1.0 / lengths[k] : 0.0;
+    for (int j = 0; j < 5; ++j) e.c[j] = du * fits[k].a[j];
+  }
+
+  // Bucket b covers distances [b / scale, (b + 1) / scale); it stores the sub-interval holding its start.
+  const std::size_t bucket_count = std::max<std::size_t>(1, starts_.size());
+  buckets_.assign(bucket_count, 0);
+  bucket_scale_ = total_ > 0.0 ? static_cast<double>(bucket_count) / total_ : 0.0;
+  std::size_t k = 0;
+  for (std::size_t b = 0; b < bucket_count; ++b) {
+    const double at = static_cast<double>(b) / std::max(bucket_scale_, 1e-300);
+    while (k + 1 < starts_.size() && starts_[k + 1] <= at) ++k;
+    buckets_[b] = static_cast<std::uint32_t>(k);
+  }
+}
+
+std::size_t ArcLengthTable::memory_bytes() const noexcept {
+  return starts_.size() * sizeof(double) + entries_.size() * sizeof(Subinterval) + buckets_.size() * sizeof(std::uint32_t);
+}
+
+std::size_t ArcLengthTable::find(double distance, std::size_t hint) const noexcept {
+  std::size_t i = hint;
+  const std::size_t n = starts_.size();
+  while (i + 1 < n && starts_[i + 1] <= distance) ++i;
+  return i;
+}
+
+void ArcLengthTable::evaluate(std::size_t index, double distance, std::size_t* segment, double* u) const noexcept {
+  const Subinterval& e = entries_[index];
+  *segment = e.segment;
+  double sigma = (distance - starts_[index]) * e.inv_length;
+  sigma = std::clamp(sigma, 0.0, 1.0);
+  const double* c = e.c;
+  double value = e.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
+  // Never past the next sub-interval's start (rounding), so u is monotone in distance.
+  const bool last_of_segment = index + 1 == entries_.size() || entries_[index + 1].segment != e.segment;
+  const double upper = last_of_segment ? 1.0 : entries_[index + 1].u0;
+  *u = std::clamp(value, e.u0, upper);
+}
+
+void ArcLengthTable::locate(double distance, std::size_t* segment, double* u) const noexcept {
+  if (starts_.empty()) {
+    *segment = 0;
+    *u = 0.0;
+    return;
+  }
+  if (!(distance > 0.0)) {  // also NaN
+    *segment = 0;
+    *u = 0.0;
+    return;
+  }
+  if (distance >= total_) {
+    *segment = segment_count_ - 1;
+    *u = 1.0;
+    return;
+  }
+  const double scaled = distance * bucket_scale_;
+  std::size_t b = scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1;
+  evaluate(find(distance, buckets_[b]), distance, segment, u);
+}
+
+void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t* segment, double* u) const noexcept {
+  const std::size_t n = starts_.size();
+  if (n == 0 || !(distance > 0.0) || distance >= total_) {
+    locate(distance, segment, u);
+    return;
+  }
+  std::size_t i = cursor->subinterval;
+  if (i >= n || starts_[i] > distance) {
+    const double scaled = distance * bucket_scale_;
+    i = buckets_[scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1];
+  }
+  i = find(distance, i);
+  cursor->subinterval = static_cast<std::uint32_t>(i);
+  evaluate(i, distance, segment, u);
+}
+
+void ArcLengthTable::locate_exact(double distance, const std::vector<BezierSegment>& segments, std::size_t* segment,
+                                  double* u) const noexcept {
+  locate(distance, segment, u);
+  if (starts_.empty() || !(distance > 0.0) || distance >= total_) return;
+  const double scaled = distance * bucket_scale_;
+  const std::size_t b = scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1;
+  const std::size_t index = find(distance, buckets_[b]);
+  const Subinterval& e = entries_[index];
+  if (e.inv_length == 0.0) return;
+  const BezierSegment& s = segments[e.segment];
+  const bool last_of_segment = index + 1 == entries_.size() || entries_[index + 1].segment != e.segment;
+  const double upper = last_of_segment ? 1.0 : entries_[index + 1].u0;
+  // One Newton step on f(u) = length(u0, u) - (distance - start), kept inside [u0, upper].
+  const double f = detail::gauss_legendre_length(s, e.u0, *u) - (distance - starts_[index]);
+  const double v = norm(evaluate_derivatives(s, *u).d1);
+  if (v > 0.0) *u = std::clamp(*u - f / v, e.u0, upper);
+}
+
+}  // namespace pathrail

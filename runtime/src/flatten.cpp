@@ -1,0 +1,152 @@
+#include "pathrail/flatten.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "pathrail/assert.hpp"
+
+namespace pathrail {
+
+namespace {
+
+double distance_to_segment(const glm::dvec3& q, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  double t = len2 > 0.0 ? glm::dot(q - a, ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);  // NaN-free: len2 == 0 gives t = 0
+  return glm::length(q - (a + t * ab));
+}
+
+double polygon_length(const BezierSegment& s) {
+  return glm::length(s.p[1] - s.p[0]) + glm::length(s.p[2] - s.p[1]) + glm::length(s.p[3] - s.p[2]);
+}
+
+bool accept(const BezierSegment& s, const FlattenOptions& o) {
+  if (o.tolerance > 0.0 && !(flatness(s) <= o.tolerance)) return false;
+  if (o.max_segment_length > 0.0 && !(polygon_length(s) <= o.max_segment_length)) return false;
+  return true;
+}
+
+// Explicit stack instead of recursion: depth is capped, but a stack keeps it cheap.
+bool flatten_into(const BezierSegment& segment, const FlattenOptions& o, double u0, double u1,
+                  std::vector<glm::dvec3>* out, std::vector<double>* us) {
+  struct Item {
+    BezierSegment s;
+    double a, b;
+    int depth;
+  };
+  bool met = true;
+  std::vector<Item> stack;
+  stack.push_back({segment, u0, u1, 0});
+  while (!stack.empty()) {
+    Item item = stack.back();
+    stack.pop_back();
+    const bool ok = accept(item.s, o);
+    if (ok || item.depth >= o.max_depth) {
+      if (!ok) met = false;
+      out->push_back(item.s.p[3]);
+      if (us) us->push_back(item.b);
+      continue;
+    }
+    BezierSegment left, right;
+    split(item.s, 0.5, &left, &right);
+    const double mid = 0.5 * (item.a + item.b);
+    stack.push_back({right, mid, item.b, item.depth + 1});  // popped after left: in order
+    stack.push_back({left, item.a, mid, item.depth + 1});
+  }
+  return met;
+}
+
+}  // namespace
+
+double flatness(const BezierSegment& s) noexcept {
+  const glm::dvec3 &p0 = s.p[0], &p1 = s.p[1], &p2 = s.p[2], &p3 = s.p[3];
+  // The curve lies in the hull of its control points, and distance to the chord segment is convex,
+  // so its largest value on the curve is at p1 or p2; the same bound holds chord -> curve since the
+  // curve's projection runs continuously from p0 to p3.
+  const double hull = std::max(distance_to_segment(p1, p0, p3), distance_to_segment(p2, p0, p3));
+  // p(u) - chord(u) is a cubic Bézier with control points 0, e1, e2, 0, at most 3/4 max|e|.
+  const glm::dvec3 e1 = p1 - (2.0 * p0 + p3) / 3.0;
+  const glm::dvec3 e2 = p2 - (p0 + 2.0 * p3) / 3.0;
+  const double param = 0.75 * std::max(glm::length(e1), glm::length(e2));
+  return std::min(hull, param);
+}
+
+bool flatten_segment(const BezierSegment& segment, const FlattenOptions& options, std::vector<glm::dvec3>* out,
+                     std::vector<double>* us) {
+  PATHRAIL_ASSERT(validate_flatten_options(options).ok(), "flatten_segment: invalid options");
+  return flatten_into(segment, options, 0.0, 1.0, out, us);
+}
+
+Status validate_flatten_options(const FlattenOptions& o) {
+  if (!std::isfinite(o.tolerance) || o.tolerance < 0.0)
+    return Status(ErrorCode::kOutOfRange, "tolerance", "the tolerance must be a finite number >= 0");
+  if (!std::isfinite(o.max_segment_length) || o.max_segment_length < 0.0)
+    return Status(ErrorCode::kOutOfRange, "max_segment_length", "the maximum segment length must be a finite number >= 0");
+  if (o.tolerance == 0.0 && o.max_segment_length == 0.0)
+    return Status(ErrorCode::kOutOfRange, "tolerance", "give a tolerance > 0 or a maximum segment length > 0");
+  if (o.max_depth < 0 || o.max_depth > 40)
+    return Status(ErrorCode::kOutOfRange, "max_depth", "the depth cap must be in [0, 40]");
+  return Status();
+}
+
+namespace {
+Status check_drawable(const BakedPath& path) {
+  if (path.kind() == PathKind::kStep || path.segment_count() == 0)
+    return Status(ErrorCode::kUnsupported, "kind",
+                  "path '" + path.name() + "' is a step path: it jumps from key to key, so it has no polyline");
+  return Status();
+}
+}  // namespace
+
+Result<Polyline> flatten_path(const BakedPath& path, const FlattenOptions& options) {
+  Status st = validate_flatten_options(options);
+  if (!st) return st;
+  st = check_drawable(path);
+  if (!st) return st;
+  Polyline line;
+  line.points.push_back(path.segments().front().p[0]);
+  line.params.push_back(0.0);
+  std::vector<double> us;
+  for (std::size_t i = 0; i < path.segment_count(); ++i) {
+    us.clear();
+    const std::size_t first = line.points.size();
+    if (!flatten_into(path.segments()[i], options, 0.0, 1.0, &line.points, &us)) line.rules_met = false;
+    for (std::size_t k = 0; k < us.size(); ++k) line.params.push_back(static_cast<double>(i) + us[k]);
+    PATHRAIL_ASSERT(line.points.size() == first + us.size(), "flatten: one parameter per vertex");
+  }
+  return line;
+}
+
+std::size_t uniform_steps_for_tolerance(const BezierSegment& s, double tolerance) noexcept {
+  const double m = 6.0 * std::max(glm::length(s.p[0] - 2.0 * s.p[1] + s.p[2]), glm::length(s.p[1] - 2.0 * s.p[2] + s.p[3]));
+  if (!(tolerance > 0.0) || !(m > 0.0)) return 1;
+  const double steps = std::ceil(std::sqrt(m / (8.0 * tolerance)));
+  if (!(steps < 1e9)) return 1000000000;
+  return std::max<std::size_t>(1, static_cast<std::size_t>(steps));
+}
+
+Result<Polyline> flatten_path_uniform(const BakedPath& path, double tolerance) {
+  if (!std::isfinite(tolerance) || !(tolerance > 0.0))
+    return Status(ErrorCode::kOutOfRange, "tolerance", "the tolerance must be a finite number > 0");
+  Status st = check_drawable(path);
+  if (!st) return st;
+  Polyline line;
+  line.points.push_back(path.segments().front().p[0]);
+  line.params.push_back(0.0);
+  for (std::size_t i = 0; i < path.segment_count(); ++i) {
+    const BezierSegment& s = path.segments()[i];
+    const std::size_t steps = uniform_steps_for_tolerance(s, tolerance);
+    for (std::size_t k = 1; k <= steps; ++k) {
+      const double u = static_cast<double>(k) / static_cast<double>(steps);
+      line.points.push_back(evaluate(s, u));
+      line.params.push_back(static_cast<double>(i) + u);
+    }
+  }
+  return line;
+}
+
+}  // namespace pathrail
