@@ -10,6 +10,10 @@ add_library(pathrail_runtime
   src/path_builder.cpp
   src/baked_path.cpp
   src/continuity.cpp
+  src/baked_rail.cpp
+  src/frames.cpp
+  src/transform.cpp
+  src/curves_1d.cpp
   src/arc_length.cpp
   src/bezier_export.cpp
   src/forward_difference.cpp

@@ -24,38 +24,64 @@ double polygon_length(const BezierSegment& s) {
   return glm::length(s.p[1] - s.p[0]) + glm::length(s.p[2] - s.p[1]) + glm::length(s.p[3] - s.p[2]);
 }
 
-bool accept(const BezierSegment& s, const FlattenOptions& o) {
-  if (o.tolerance > 0.0 && !(flatness(s) <= o.tolerance)) return false;
-  if (o.max_segment_length > 0.0 && !(polygon_length(s) <= o.max_segment_length)) return false;
-  return true;
+// How many equal pieces (in u) a piece should be cut into next: 1 when every rule holds, else the
+// count the rules' scaling suggests (deviation ~ 1/k^2, length ~ 1/k), in [2, 16].
+int pieces_needed(const BezierSegment& s, const FlattenOptions& o) {
+  double k = 1.0;
+  if (o.tolerance > 0.0) {
+    const double f = flatness(s);
+    if (!(f <= o.tolerance)) k = std::max(k, std::isfinite(f) ? std::sqrt(f / o.tolerance) : 16.0);
+  }
+  if (o.max_segment_length > 0.0) {
+    const double len = polygon_length(s);
+    if (!(len <= o.max_segment_length)) k = std::max(k, std::isfinite(len) ? len / o.max_segment_length : 16.0);
+  }
+  if (k == 1.0) return 1;
+  return static_cast<int>(std::clamp(std::ceil(k), 2.0, 16.0));
 }
 
-// Explicit stack instead of recursion: depth is capped, but a stack keeps it cheap.
+// Explicit stack instead of recursion. A piece that breaks a rule is cut by de Casteljau into k
+// equal pieces (k from pieces_needed), each tested again; pieces narrower than 2^-max_depth in u
+// are accepted as they are.
 bool flatten_into(const BezierSegment& segment, const FlattenOptions& o, double u0, double u1,
                   std::vector<glm::dvec3>* out, std::vector<double>* us) {
   struct Item {
     BezierSegment s;
     double a, b;
-    int depth;
   };
+  const double min_width = std::ldexp(u1 - u0, -o.max_depth);
   bool met = true;
   std::vector<Item> stack;
-  stack.push_back({segment, u0, u1, 0});
+  stack.push_back({segment, u0, u1});
+  std::vector<Item> pieces;
   while (!stack.empty()) {
-    Item item = stack.back();
+    const Item item = stack.back();
     stack.pop_back();
-    const bool ok = accept(item.s, o);
-    if (ok || item.depth >= o.max_depth) {
-      if (!ok) met = false;
+    int k = pieces_needed(item.s, o);
+    const double width = item.b - item.a;
+    if (k > 1 && width * 0.5 < min_width) {
+      met = false;
+      k = 1;
+    }
+    if (k > 1) k = static_cast<int>(std::min<double>(k, std::floor(width / min_width)));
+    if (k <= 1) {
       out->push_back(item.s.p[3]);
       if (us) us->push_back(item.b);
       continue;
     }
-    BezierSegment left, right;
-    split(item.s, 0.5, &left, &right);
-    const double mid = 0.5 * (item.a + item.b);
-    stack.push_back({right, mid, item.b, item.depth + 1});  // popped after left: in order
-    stack.push_back({left, item.a, mid, item.depth + 1});
+    // Cut into k pieces: split off 1/(k - j) of the rest each time; push in reverse so the first
+    // piece is processed first.
+    pieces.clear();
+    BezierSegment rest = item.s;
+    for (int j = 0; j < k; ++j) {
+      const double a = item.a + width * j / k;
+      const double b = j + 1 == k ? item.b : item.a + width * (j + 1) / k;
+      BezierSegment piece;
+      if (j + 1 < k) split(rest, 1.0 / (k - j), &piece, &rest);
+      else piece = rest;
+      pieces.push_back({piece, a, b});
+    }
+    for (std::size_t j = pieces.size(); j-- > 0;) stack.push_back(pieces[j]);
   }
   return met;
 }
@@ -69,8 +95,19 @@ double flatness(const BezierSegment& s) noexcept {
   // curve's projection runs continuously from p0 to p3.
   const double hull = std::max(distance_to_segment(p1, p0, p3), distance_to_segment(p2, p0, p3));
   // p(u) - chord(u) is a cubic Bézier with control points 0, e1, e2, 0, at most 3/4 max|e|.
-  const glm::dvec3 e1 = p1 - (2.0 * p0 + p3) / 3.0;
-  const glm::dvec3 e2 = p2 - (p0 + 2.0 * p3) / 3.0;
+  glm::dvec3 e1 = p1 - (2.0 * p0 + p3) / 3.0;
+  glm::dvec3 e2 = p2 - (p0 + 2.0 * p3) / 3.0;
+  const glm::dvec3 chord = p3 - p0;
+  const double len2 = glm::dot(chord, chord);
+  if (len2 > 0.0) {
+    // When p1 and p2 project inside the chord, so does the whole curve (hull), and only the parts
+    // of e1, e2 across the chord count: distance to the chord's line is then distance to the chord.
+    const double t1 = glm::dot(p1 - p0, chord) / len2, t2 = glm::dot(p2 - p0, chord) / len2;
+    if (t1 >= 0.0 && t1 <= 1.0 && t2 >= 0.0 && t2 <= 1.0) {
+      e1 -= (glm::dot(e1, chord) / len2) * chord;
+      e2 -= (glm::dot(e2, chord) / len2) * chord;
+    }
+  }
   const double param = 0.75 * std::max(glm::length(e1), glm::length(e2));
   return std::min(hull, param);
 }

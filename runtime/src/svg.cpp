@@ -183,7 +183,7 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     Polyline polyline;
   };
   std::vector<PathInfo> info(paths.size());
-  double max_curvature = 0.0;
+  std::vector<double> curvatures;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const BakedPath& path = *paths[i].path;
     const bool drawable = path.kind() != PathKind::kStep && path.segment_count() > 0;
@@ -201,7 +201,20 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     if (layers.curvature)
       for (const BezierSegment& s : path.segments())
         for (int k = 0; k < options.curvature_pieces; ++k)
-          max_curvature = std::max(max_curvature, curvature(s, (k + 0.5) / options.curvature_pieces));
+          curvatures.push_back(curvature(s, (k + 0.5) / options.curvature_pieces));
+  }
+  // The colour scale tops out at the 95th percentile, so one sharp bend does not darken the rest.
+  double max_curvature = 0.0;
+  if (!curvatures.empty()) {
+    std::sort(curvatures.begin(), curvatures.end());
+    max_curvature = curvatures[(curvatures.size() - 1) * 95 / 100];
+    if (!(max_curvature > 0.0)) max_curvature = curvatures.back();
+  }
+  bool has_class[5] = {false, false, false, false, false};
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (const JoinContinuity& j : info[i].joins) has_class[knot_class(j)] = true;
+    const BakedPath& path = *paths[i].path;
+    if (layers.knots && !path.closed() && path.kind() != PathKind::kStep && path.segment_count() > 0) has_class[4] = true;
   }
 
   // Legend lines (drawn below the picture, outside the flipped group).
@@ -212,14 +225,19 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     if (layers.control_polygon) legend.push_back({"#888888", "control polygon (authored points)"});
     if (layers.handles) legend.push_back({"#9467bd", "tangent handles p0-p1, p3-p2"});
     if (layers.knots)
-      for (const KnotClass& k : kKnotClasses) legend.push_back({k.colour, std::string("knot: ") + k.description});
+      for (int k = 0; k < 5; ++k)
+        if (has_class[k]) legend.push_back({kKnotClasses[k].colour, std::string("knot: ") + kKnotClasses[k].description});
     if (layers.flattened)
       for (std::size_t i = 0; i < paths.size(); ++i)
         if (info[i].has_polyline)
           legend.push_back({"#e377c2", "flattened '" + paths[i].path->name() + "' (tolerance " + label_num(tolerance) +
-                                           "): " + std::to_string(info[i].polyline.points.size()) + " vertices"});
+                                           "): " + std::to_string(info[i].polyline.points.size() - 1) +
+                                           " edges, " +
+                                           std::to_string(info[i].polyline.points.size() - (paths[i].path->closed() ? 1 : 0)) +
+                                           " vertices"});
     if (layers.curvature)
-      legend.push_back({"", "curvature 0 .. " + label_num(max_curvature) + " per world unit (dark to bright)"});
+      legend.push_back({"", "curvature 0 .. " + label_num(max_curvature) +
+                                " per world unit, dark to bright (95th percentile; brighter is clamped)"});
   }
 
   const double view_x = box.min_x - margin;

@@ -1,3 +1,4 @@
+find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(pathrail
   main.cpp
   cli_common.cpp
@@ -6,7 +7,14 @@ add_executable(pathrail
   cmd_convert.cpp
   cmd_eval.cpp
   cmd_demo.cpp
+  cmd_sample.cpp
+  sample_table.cpp
+  cmd_compare.cpp
+  cmd_flatten.cpp
+  cmd_subdivide.cpp
+  drawing_support.cpp
+  svg_export.cpp
 )
-target_link_libraries(pathrail PRIVATE pathrail::json)
+target_link_libraries(pathrail PRIVATE pathrail::json nlohmann_json::nlohmann_json)
 target_compile_definitions(pathrail PRIVATE PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data")
 pathrail_set_warnings(pathrail)

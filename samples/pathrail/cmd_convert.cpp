@@ -3,6 +3,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "svg_export.hpp"
 #include "pathrail/bezier_export.hpp"
 #include "pathrail/path_builder.hpp"
 
@@ -22,7 +23,9 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 }  // namespace
 
 int run_convert(const Argv& argv) {
-  const Args args(argv, {"--to", "-o"}, {});
+  std::vector<std::string> value_flags = {"--to", "-o"};
+  value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
+  const Args args(argv, value_flags, {});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   const std::optional<std::string> to = args.value("--to");
   if (!to) usage_error("--to is required (bezier)");
@@ -34,7 +37,10 @@ int run_convert(const Argv& argv) {
     emit(args.value("-o"), text.value());
     return kExitOk;
   }
-  usage_error("--to " + *to + ": unknown target (this build converts to: bezier)");
+  if (*to == "svg") return convert_to_svg(args, filename);
+  for (const std::string& flag : svg_value_flags())
+    if (args.has(flag)) usage_error(flag + " goes with --to svg");
+  usage_error("--to " + *to + ": unknown target (this build converts to: bezier, svg)");
 }
 
 }  // namespace pathrail::cli

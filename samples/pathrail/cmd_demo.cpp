@@ -5,7 +5,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "svg_export.hpp"
+#include "pathrail/baked_rail.hpp"
 #include "pathrail/bezier_export.hpp"
+#include "sample_table.hpp"
 #include "pathrail/continuity.hpp"
 #include "pathrail/path_builder.hpp"
 
@@ -54,6 +57,28 @@ int run_demo(const Argv& argv) {
 
   std::printf("pathrail demo: %s\n%s", input.c_str(), report.c_str());
   std::printf("wrote %s (every path as exact cubic Bezier control points)\n", bezier_file.c_str());
+
+  // A picture of the rail: top view (x right, z up), every layer but the tangent handles.
+  SvgOptions picture;
+  picture.plane = SvgPlane::kXZ;
+  picture.layers = {true, true, false, true, true, true};
+  picture.flatten_tolerance = 0.01;
+  picture.title = "pathrail demo: camera_rail.json (top view, x right, z up)";
+  const std::string svg_file = out + "/camera_rail.svg";
+  emit(svg_file, render_svg(file, input, std::nullopt, picture));
+  std::printf("wrote %s (picture: curves, control points, knots, flattened polyline, curvature)\n", svg_file.c_str());
+
+  // The main job: bake every rail and sample it at 60 fps over its whole duration.
+  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  if (!set) input_error(input + ": " + set.status().to_string());
+  for (std::size_t r = 0; r < set->rails().size(); ++r) {
+    const BakedRail& rail = set->rails()[r];
+    const std::string csv_file = out + "/" + rail.name() + ".samples.csv";
+    emit(csv_file, sample_table(set.value(), r, 60.0, rail.start_time(), -1, std::nullopt, false).to_csv());
+    std::printf("wrote %s (rail '%s' sampled at 60 fps for %s s: frame, time, distance, position, rotation, scale%s)\n",
+                csv_file.c_str(), rail.name().c_str(), format_number(rail.duration()).c_str(),
+                rail.has_camera() ? ", yfov" : "");
+  }
   return kExitOk;
 }
 

@@ -9,13 +9,13 @@
 namespace pathrail::cli {
 
 int run_eval(const Argv& argv) {
-  const Args args(argv, {"--path", "--param", "--time", "--format", "-o"}, {"--derivatives"});
+  const Args args(argv, {"--path", "--param", "--time", "--distance", "--format", "-o"}, {"--derivatives", "--exact"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
-  const int queries = (args.has("--param") ? 1 : 0) + (args.has("--time") ? 1 : 0);
-  if (queries != 1) usage_error("give exactly one of --param or --time");
+  const int queries = (args.has("--param") ? 1 : 0) + (args.has("--time") ? 1 : 0) + (args.has("--distance") ? 1 : 0);
+  if (queries != 1) usage_error("give exactly one of --param, --time or --distance");
   const std::string format = args.value("--format").value_or("csv");
   if (format != "csv" && format != "json") usage_error("--format must be csv or json");
-  const std::string variable = args.has("--param") ? "param" : "time";
+  const std::string variable = args.has("--param") ? "param" : (args.has("--time") ? "time" : "distance");
   const std::vector<double> values = parse_number_list(*args.value("--" + variable), "--" + variable);
 
   const std::string& filename = args.positional()[0];
@@ -35,9 +35,23 @@ int run_eval(const Argv& argv) {
     if (variable == "param" && !path.closed() && (v < 0.0 || v > n))
       input_error(filename + ": --param " + format_number(v) + ": outside [0, " + format_number(n) +
                   "] of open path '" + path.name() + "'");
-    if (variable == "param" && !std::isfinite(v))
-      input_error(filename + ": --param " + format_number(v) + ": not finite");
-    const PathPoint p = variable == "param" ? path.evaluate_param(v) : path.evaluate_time(v);
+    if (variable == "distance" && !path.closed() && (v < 0.0 || v > path.length()))
+      input_error(filename + ": --distance " + format_number(v) + ": outside [0, " + format_number(path.length()) +
+                  "] of open path '" + path.name() + "'");
+    if (variable != "time" && !std::isfinite(v))
+      input_error(filename + ": --" + variable + " " + format_number(v) + ": not finite");
+    PathPoint p;
+    if (variable == "param") {
+      p = path.evaluate_param(v);
+    } else if (variable == "time") {
+      p = path.evaluate_time(v);
+    } else if (args.has("--exact")) {
+      const SegmentLocation at = path.locate_distance_exact(v);
+      p = path.evaluate_distance(path.distance_of(at));
+      p.position = path.position(at);
+    } else {
+      p = path.evaluate_distance(v);
+    }
     std::vector<double> row = {v, p.position.x, p.position.y, p.position.z};
     if (derivatives) row.insert(row.end(), {p.d1.x, p.d1.y, p.d1.z, p.d2.x, p.d2.y, p.d2.z});
     table.rows.push_back(std::move(row));

@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "pathrail/baked_rail.hpp"
 #include "pathrail/continuity.hpp"
 #include "pathrail/path_builder.hpp"
 #include "rail_support.hpp"
@@ -43,7 +44,7 @@ struct BuiltPath {
   std::vector<JoinContinuity> joins;
 };
 
-void print_text(const std::string& filename, const RailFile& file, const std::vector<BuiltPath>& built) {
+void print_text(const std::string& filename, const RailFile& file, const std::vector<BuiltPath>& built, const RailSet& set) {
   std::printf("%s: %zu path%s, %zu rail%s\n", filename.c_str(), file.paths.size(), file.paths.size() == 1 ? "" : "s",
               file.rails.size(), file.rails.size() == 1 ? "" : "s");
   for (const BuiltPath& b : built) {
@@ -52,6 +53,10 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
                 p.closed() ? "closed" : "open", p.segment_count(), p.segment_count() == 1 ? "" : "s",
                 format_number(p.length()).c_str());
     std::printf("  parameter: %s\n", p.has_times() ? "time (seconds)" : "global (segment i covers [i, i+1])");
+    const ArcLengthTable& arc = p.arc_length_table();
+    std::printf("  arc length table: %zu sub-intervals, max speed error %s (tolerance %s), %zu bytes\n",
+                arc.subinterval_count(), format_number(arc.max_speed_error()).c_str(),
+                format_number(ArcLengthOptions{}.tolerance).c_str(), arc.memory_bytes());
     for (std::size_t i = 0; i < p.segment_count(); ++i) {
       std::printf("  segment %zu: %s [%s, %s], length %s\n", i, p.has_times() ? "time" : "param",
                   format_number(p.knots()[i]).c_str(), format_number(p.knots()[i + 1]).c_str(),
@@ -71,6 +76,9 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
     if (!r.scale.empty()) std::printf(", scale %zu keys", r.scale.size());
     if (r.has_camera) std::printf(", camera yfov %s", format_number(r.camera.yfov).c_str());
     std::printf("\n");
+    const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
+    std::printf("  motion from %s s for %s s (path length %s)\n", format_number(baked.start_time()).c_str(),
+                format_number(baked.duration()).c_str(), format_number(baked.path().length()).c_str());
     const std::vector<std::string> unsampled = unsampled_rail_fields(r);
     if (!unsampled.empty()) {
       std::string list;
@@ -80,7 +88,7 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
   }
 }
 
-std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built) {
+std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, const RailSet& set) {
   JsonOut j;
   j.begin_object().key("paths").begin_array();
   for (const BuiltPath& b : built) {
@@ -89,6 +97,12 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built) {
     j.key("name").value(p.name()).key("kind").value(path_kind_name(p.kind())).key("closed").value(p.closed());
     j.key("segments").value(p.segment_count()).key("length").value(p.length());
     j.key("parameter").value(p.has_times() ? "time" : "global");
+    j.key("arc_length").begin_object();
+    j.key("subintervals").value(p.arc_length_table().subinterval_count());
+    j.key("max_speed_error").value(p.arc_length_table().max_speed_error());
+    j.key("tolerance").value(ArcLengthOptions{}.tolerance);
+    j.key("bytes").value(p.arc_length_table().memory_bytes());
+    j.end_object();
     j.key("knots").begin_array();
     for (double k : p.knots()) j.value(k);
     j.end_array();
@@ -113,6 +127,8 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built) {
     j.key("name").value(r.name).key("path").value(r.path);
     j.key("timing").value(timing_mode_name(r.timing.mode)).key("wrap").value(wrap_mode_name(r.wrap));
     j.key("orientation").value(orientation_mode_name(r.orientation.mode));
+    const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
+    j.key("start").value(baked.start_time()).key("duration").value(baked.duration());
     j.key("roll_keys").value(r.roll.size()).key("scale_keys").value(r.scale.size()).key("camera").value(r.has_camera);
     j.key("unsampled").begin_array();
     for (const std::string& f : unsampled_rail_fields(r)) j.value(f);
@@ -143,10 +159,12 @@ int run_inspect(const Argv& argv) {
     b.joins = analyze_continuity(b.path, options);
     built.push_back(std::move(b));
   }
+  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  if (!set) input_error(filename + ": " + set.status().to_string());
   if (args.has("--json")) {
-    emit(std::nullopt, to_json(file, built));
+    emit(std::nullopt, to_json(file, built, set.value()));
   } else {
-    print_text(filename, file, built);
+    print_text(filename, file, built, set.value());
   }
   return kExitOk;
 }

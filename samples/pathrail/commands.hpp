@@ -13,6 +13,10 @@ int run_inspect(const Argv& args);
 int run_convert(const Argv& args);
 int run_eval(const Argv& args);
 int run_demo(const Argv& args);
+int run_sample(const Argv& args);
+int run_compare(const Argv& args);
+int run_flatten(const Argv& args);
+int run_subdivide(const Argv& args);
 
 /// One entry of the verb table: name, one-line summary, usage text (printed by --help), entry.
 struct Verb {

@@ -21,16 +21,72 @@ const std::vector<Verb>& verbs() {
       {"convert", "convert a rail file's paths to bezier (and other formats)",
        "pathrail convert FILE --to bezier [-o OUT]\n"
        "  bezier: writes the same rail file with every path as exact cubic Bezier control points\n"
-       "          (step paths stay step), the same times, and the rails kept.\n",
+       "          (step paths stay step), the same times, and the rails kept.\n"
+       "pathrail convert FILE --to svg [-o OUT.svg] [--plane xy|xz|yz] [--layers LIST] [--path NAME]\n"
+       "                 [--tolerance T] [--width PX]\n"
+       "  svg:    a picture (SVG 1.1): every path as exact cubic Bezier commands, plus layers:\n"
+       "          --layers a comma list of control (authored points), knots (joins by continuity\n"
+       "          class), handles (Bezier tangent handles), flat (adaptive polyline, vertex count in\n"
+       "          the legend), curvature (heat-map), legend; or all, or none. Default knots,legend.\n"
+       "          --plane  first axis right, second up (default xy)\n"
+       "          --tolerance T  of the flat layer (default 1e-3 of the picture's extent)\n"
+       "          --path NAME    draw only that path (default all); --width PX (default 960)\n"
+       "          Step paths are drawn as their held values (dots and dashed jumps).\n",
        run_convert},
-      {"eval", "evaluate a path at parameters or times",
-       "pathrail eval FILE [--path NAME] (--param P,... | --time T,...) [--derivatives]\n"
-       "               [--format csv|json] [-o OUT]\n"
-       "  --param  global parameter: segment i covers [i, i+1]; outside [0, n] is bad input on an\n"
-       "           open path and wraps on a closed one\n"
-       "  --time   the path's own time (its times, or the global parameter), held at the ends\n"
-       "  columns: param|time, px,py,pz [, dx,dy,dz, ddx,ddy,ddz with --derivatives]\n",
+      {"eval", "evaluate a path at parameters, times or distances",
+       "pathrail eval FILE [--path NAME] (--param P,... | --time T,... | --distance D,...)\n"
+       "               [--derivatives] [--exact] [--format csv|json] [-o OUT]\n"
+       "  --param     global parameter: segment i covers [i, i+1]; outside [0, n] is bad input on\n"
+       "              an open path and wraps on a closed one\n"
+       "  --time      the path's own time (its times, or the global parameter), held at the ends\n"
+       "  --distance  world units along the path; outside [0, length] is bad input on an open\n"
+       "              path and wraps on a closed one; derivatives are the unit tangent and the\n"
+       "              curvature vector; --exact refines the table by a Newton step (~1e-9)\n"
+       "  columns: param|time|distance, px,py,pz [, dx,dy,dz, ddx,ddy,ddz with --derivatives]\n",
        run_eval},
+      {"flatten", "turn every path into a polyline within a tolerance (adaptive)",
+       "pathrail flatten FILE --tolerance T [--max-length L] [--max-depth D] [--stats] [-o OUT]\n"
+       "  Writes a rail file whose paths are all kind linear, open or closed as the input, with the\n"
+       "  same names: each path's adaptive polyline (recursive de Casteljau subdivision), every point\n"
+       "  of which is within T of the curve and every point of the curve within T of it.\n"
+       "  --tolerance T   largest distance between curve and polyline, world units (> 0)\n"
+       "  --max-length L  also split until every polyline edge is at most L long (either may be given)\n"
+       "  --max-depth D   most halvings of one Bezier segment (default 20, at most 40)\n"
+       "  --stats         print vertex counts (and uniform sampling's, for the same T) to stderr\n"
+       "  A path with times keeps them (each vertex at its time). Rails that are no longer valid on\n"
+       "  the polyline (e.g. rotation keys, one per knot) are dropped with a warning. Step paths are\n"
+       "  bad input (exit 1): they jump, so they have no polyline.\n",
+       run_flatten},
+      {"subdivide", "refine every path's points as a subdivision-curve control polygon",
+       "pathrail subdivide FILE --levels N [--scheme bspline|chaikin|custom --weights a,b,c] [--limit]\n"
+       "                   [-o OUT]\n"
+       "  Treats each path's authored points as a control polygon (open or closed as the path) and\n"
+       "  refines it N times; writes a rail file of kind linear paths with the same names.\n"
+       "  --scheme bspline  midpoints, then smoothing (1/4, 1/2, 1/4): converges to the uniform cubic\n"
+       "                    B-spline of the points (the runtime's bspline kind); default\n"
+       "  --scheme chaikin  corner cutting at 1/4 and 3/4: the uniform quadratic B-spline\n"
+       "  --scheme custom --weights a,b,c   midpoints, then v'[i] = a v[i-1] + b v[i] + c v[i+1];\n"
+       "                    the weights must sum to 1 within 1e-12 (otherwise exit 2)\n"
+       "  --levels N        0 .. 24\n"
+       "  --limit           move the final points to their limit positions (on the limit curve)\n"
+       "  Open ends use a reflected phantom neighbour (ends stay fixed for symmetric weights). Times\n"
+       "  are dropped (warning); rails no longer valid are dropped (warning); step paths are exit 1.\n",
+       run_subdivide},
+      {"sample", "sample a rail frame by frame: time, distance, transform, camera",
+       "pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]\n"
+       "                [--format csv|json] [--velocity] [-o OUT]\n"
+       "  Frame k is at time start + k / fps. --frames N gives k = 0 .. N-1; --duration S gives\n"
+       "  k = 0 .. floor(S fps + 1e-9); neither gives the rail's whole duration that way.\n"
+       "  --start defaults to when the rail's motion begins (timing start; for keys timing the\n"
+       "  path's first time plus start).\n"
+       "  columns: frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz [,yfov with a camera]\n"
+       "           [,vx,vy,vz,wx,wy,wz with --velocity: world units/s and rad/s]\n",
+       run_sample},
+      {"compare", "compare two golden-frame files (CSV or JSON from sample)",
+       "pathrail compare A B [--tol T]\n"
+       "  Exit 0 when every value agrees within T (absolute, default 0; quaternions equal up to\n"
+       "  sign), 1 when they differ (prints the first frame and column), 2 on trouble.\n",
+       run_compare},
       {"demo", "run the main job on the shipped example",
        "pathrail demo [--out DIR] [--input FILE]\n"
        "  Builds the shipped camera rail, writes its Bezier form and inspection report into DIR\n"

@@ -56,7 +56,8 @@ TEST_SUITE("Cli") {
     CHECK(text.exit_code == 0);
     CHECK(text.out.find("path \"flythrough\": catmull-rom") != std::string::npos);
     CHECK(text.out.find("join at knot 0 (seam)") != std::string::npos);
-    CHECK(text.out.find("not sampled yet") != std::string::npos);
+    CHECK(text.out.find("motion from 0 s for 5 s") != std::string::npos);  // crane: keys timing over its times
+    CHECK(text.out.find("arc length table:") != std::string::npos);
     const CliResult json = run_cli("inspect --json " + kDemo);
     CHECK(json.exit_code == 0);
     CHECK(json.out.find("\"paths\": [{\"name\": \"flythrough\", \"kind\": \"catmull-rom\", \"closed\": true, \"segments\": 8") != std::string::npos);

@@ -1,6 +1,9 @@
 // Adaptive flattening: a curve turned into a polyline by recursive de Casteljau subdivision, with
 // a stopping rule of flatness (how far the inner control points are from the chord) and/or a
-// maximum piece length, depth-capped. Straight parts get few pieces, tight bends many. Also the
+// maximum piece length, depth-capped. A piece that breaks a rule is cut into k equal pieces at once
+// (k = ceil(sqrt(flatness / tolerance)) or ceil(length / max length), 2 .. 16, since a piece's
+// deviation shrinks as 1/k^2), each tested again, so the counts do not overshoot by the factor of
+// up to 2 that plain halving does. Straight parts get few pieces, tight bends many. Also the
 // uniform-sampling baseline with the step count an a-priori bound asks for the same tolerance.
 #pragma once
 
@@ -25,7 +28,8 @@ struct FlattenOptions {
   /// Longest allowed polyline edge, world units (measured on the piece's control polygon, which is
   /// at least its arc length); 0 disables the rule. Default 0.
   double max_segment_length = 0.0;
-  /// Most halvings of one Bézier segment (at most 2^max_depth pieces), in [0, 40]. Default 20.
+  /// Depth cap: no piece is narrower than 2^-max_depth of its segment's parameter range (so at most
+  /// 2^max_depth pieces per segment), in [0, 40]. Default 20.
   int max_depth = 20;
 };
 
@@ -47,9 +51,10 @@ struct Polyline {
 double flatness(const BezierSegment& segment) noexcept;
 
 /// Appends the adaptive polyline of one segment to `out`, without its first point (so segments can
-/// be chained): the end point of every accepted piece, in order, p3 exactly last. Returns false
-/// when the depth cap was hit. Never loops forever: at most 2^max_depth pieces; degenerate and
-/// zero-length segments stop at once. Asserts on invalid options (see validate_flatten_options).
+/// be chained): the end point of every accepted piece, in order, p3 exactly last; and, when `us` is
+/// given, each of those points' u in (0, 1]. Returns false when the depth cap was hit. Never loops
+/// forever: at most 2^max_depth pieces; degenerate and zero-length segments stop at once; a NaN or
+/// infinite flatness is treated as "not flat" and ends at the cap. Asserts on invalid options (see validate_flatten_options).
 bool flatten_segment(const BezierSegment& segment, const FlattenOptions& options, std::vector<glm::dvec3>* out,
                      std::vector<double>* us = nullptr);
 

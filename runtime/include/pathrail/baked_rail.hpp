@@ -1,0 +1,128 @@
+// BakedRail: a path plus how something moves along it (DESIGN.md §6 rails), baked for sampling:
+// time -> wrapped time -> distance -> (segment, u) -> position, rotation, scale and camera values,
+// every channel through the same chain so they agree frame by frame. Immutable and move-only;
+// sampling is const, allocation-free, noexcept and thread-safe.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "pathrail/baked_path.hpp"
+#include "pathrail/curves_1d.hpp"
+#include "pathrail/frames.hpp"
+#include "pathrail/path_builder.hpp"
+#include "pathrail/raw_rail.hpp"
+#include "pathrail/status.hpp"
+#include "pathrail/transform.hpp"
+
+namespace pathrail {
+
+/// Everything one sample of a rail gives. Units: seconds, world units, radians.
+struct RailSample {
+  double time = 0.0;      ///< The requested time.
+  double distance = 0.0;  ///< Position on the path after wrapping, in [0, length].
+  Transform transform;    ///< Position, rotation (local forward axis along travel), scale.
+  double yfov = 0.8, znear = 0.1, zfar = 1000.0;  ///< Camera values (meaningful when has_camera()).
+  glm::dvec3 velocity{0.0};          ///< World units per second (zero while clamped or static).
+  glm::dvec3 angular_velocity{0.0};  ///< Radians per second, world axis times rate.
+};
+
+/// Caller-held state that makes frame-to-frame sampling O(1). One per camera and thread.
+struct RailCursor {
+  DistanceCursor distance;
+};
+
+class BakedRail {
+ public:
+  BakedRail() = default;
+  BakedRail(BakedRail&&) noexcept = default;
+  BakedRail& operator=(BakedRail&&) noexcept = default;
+
+  const std::string& name() const noexcept { return name_; }
+  const BakedPath& path() const noexcept { return path_; }
+  bool has_camera() const noexcept { return has_camera_; }
+  WrapMode wrap() const noexcept { return wrap_; }
+  TimingMode timing_mode() const noexcept { return timing_mode_; }
+  /// When the motion begins, and how long it lasts (seconds): T of DESIGN.md §6.
+  double start_time() const noexcept { return start_; }
+  double duration() const noexcept { return duration_; }
+  /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.
+  int target_rail_index() const noexcept { return target_rail_; }
+
+  /// Rail time -> motion time in [0, duration()] by the wrap mode (clamp, loop: floor-modulo,
+  /// ping-pong: period 2T); *direction is +1, or -1 on ping-pong's way back. NaN gives 0;
+  /// infinite times clamp (clamp) or give 0 (loop, ping-pong).
+  double wrap_time(double time, double* direction = nullptr) const noexcept;
+
+  /// Samples at `time`. `target_position` is where a look-at rail with a target_rail looks (pass
+  /// the target rail's position at the same time; RailSet::sample does). Never allocates.
+  RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr) const noexcept;
+
+  /// Position only (what a target rail provides to the rail that looks at it).
+  glm::dvec3 position_at(double time) const noexcept;
+
+ private:
+  friend class RailBuilderAccess;
+  struct Placement {
+    SegmentLocation at;
+    double distance = 0.0;
+    double speed = 0.0;  // d distance / d time (keys timing: path speed), signed by direction
+  };
+  Placement place(double time, RailCursor* cursor) const noexcept;
+  glm::dquat orientation(const Placement& p, const glm::dvec3& position, const glm::dvec3* target) const noexcept;
+  RailSample sample_once(double time, RailCursor* cursor, const glm::dvec3* target) const noexcept;
+
+  std::string name_;
+  BakedPath path_;
+  TimingMode timing_mode_ = TimingMode::kKeys;
+  WrapMode wrap_ = WrapMode::kClamp;
+  double start_ = 0.0;     // motion start time
+  double duration_ = 0.0;  // T
+  double speed_ = 0.0;
+  Ease ease_;
+  MonotoneCubic distance_keys_;
+  double key_offset_ = 0.0;  // first distance key time (motion time 0)
+  RailOrientation orientation_;
+  int target_rail_ = -1;
+  RotationMinimizingFrames rmf_;
+  std::vector<glm::dquat> rotations_;  // keys mode: normalized, one hemisphere
+  std::vector<glm::dquat> squad_inner_;  // keys mode, cubic: Shoemake's inner quadrangle points
+  KeyCurve<double> roll_;
+  KeyCurve<glm::dvec3> scale_;
+  KeyCurve<double> yfov_;
+  bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false;
+  bool has_camera_ = false;
+  RailCamera camera_;
+};
+
+/// Builds one rail on its path. Validates both (RawPath::validate, RawRail::validate,
+/// validate_rail_against_path); a look-at with `target_rail` needs RailSet (its index is resolved
+/// there). Errors are relative to the rail ("timing/speed") or the path ("points/3").
+Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options = {});
+
+/// All rails of a file, built together so look-at target rails resolve. Const sampling is
+/// thread-safe and allocation-free.
+class RailSet {
+ public:
+  const std::vector<BakedRail>& rails() const noexcept { return rails_; }
+  /// Index of the rail with this name, or -1.
+  int find(const std::string& name) const noexcept;
+  /// Samples rail `index` at `time`, giving a look-at rail its target rail's position.
+  RailSample sample(std::size_t index, double time, RailCursor* cursor = nullptr) const noexcept;
+  /// Samples every rail at one time into `out` (size() == rails().size()).
+  void sample_all(double time, RailSample* out, std::size_t out_size) const noexcept;
+
+ private:
+  friend Result<RailSet> build_rail_set(const std::vector<RawPath>&, const std::vector<RawRail>&, const BuildOptions&);
+  std::vector<BakedRail> rails_;
+};
+
+/// Builds every rail of a file. Errors are prefixed "/rails/I/" or "/paths/J/".
+Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                               const BuildOptions& options = {});
+
+}  // namespace pathrail

@@ -1,0 +1,358 @@
+#include "pathrail/baked_rail.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pathrail/rail_check.hpp"
+
+namespace pathrail {
+
+namespace {
+
+double dot(const glm::dvec3& a, const glm::dvec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double norm(const glm::dvec3& v) { return std::sqrt(dot(v, v)); }
+
+glm::dquat normalized(const glm::dquat& q) {
+  const double l = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return l > 0.0 ? q / l : glm::dquat(1, 0, 0, 0);
+}
+
+double qdot(const glm::dquat& a, const glm::dquat& b) { return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Shortest-arc slerp of unit quaternions, exact at both ends, normalized.
+glm::dquat slerp_short(const glm::dquat& a, glm::dquat b, double t) {
+  if (t <= 0.0) return a;
+  if (t >= 1.0) return b;
+  double c = qdot(a, b);
+  if (c < 0.0) {
+    b = -b;
+    c = -c;
+  }
+  if (c > 1.0 - 1e-12) return normalized(a + t * (b - a));  // nearly equal: lerp is exact enough
+  const double theta = std::acos(std::min(c, 1.0));
+  const double s = std::sin(theta);
+  return normalized(a * (std::sin((1.0 - t) * theta) / s) + b * (std::sin(t * theta) / s));
+}
+
+glm::dquat quat_log(const glm::dquat& q) {
+  const glm::dvec3 v(q.x, q.y, q.z);
+  const double s = norm(v);
+  if (s < 1e-15) return glm::dquat(0.0, v.x, v.y, v.z);
+  const double angle = std::atan2(s, q.w);
+  const glm::dvec3 r = v * (angle / s);
+  return glm::dquat(0.0, r.x, r.y, r.z);
+}
+
+glm::dquat quat_exp(const glm::dquat& q) {
+  const glm::dvec3 v(q.x, q.y, q.z);
+  const double a = norm(v);
+  if (a < 1e-15) return normalized(glm::dquat(1.0, v.x, v.y, v.z));
+  const glm::dvec3 r = v * (std::sin(a) / a);
+  return glm::dquat(std::cos(a), r.x, r.y, r.z);
+}
+
+// Wraps x into [0, period) by floor-modulo.
+double floor_mod(double x, double period) {
+  double r = x - period * std::floor(x / period);
+  if (!(r < period) || r < 0.0) r = 0.0;
+  return r;
+}
+
+}  // namespace
+
+class RailBuilderAccess {
+ public:
+  static Result<BakedRail> build(const RawRail& raw, const RawPath& raw_path, const BuildOptions& options) {
+    Status s = raw.validate();
+    if (!s) return s;
+    Result<BakedPath> built = build_path(raw_path, options);
+    if (!built) return built.status();
+    BakedRail rail;
+    rail.path_ = std::move(built).value();
+    if (!(s = validate_rail_against_path(raw, rail.path_))) return s;
+    const BakedPath& path = rail.path_;
+    const double length = path.length();
+    rail.name_ = raw.name;
+    rail.timing_mode_ = raw.timing.mode;
+    rail.wrap_ = raw.wrap;
+    rail.orientation_ = raw.orientation;
+    switch (raw.timing.mode) {
+      case TimingMode::kKeys:
+        rail.start_ = path.start_time() + raw.timing.start;
+        rail.duration_ = path.end_time() - path.start_time();
+        break;
+      case TimingMode::kSpeed:
+        rail.start_ = raw.timing.start;
+        rail.speed_ = raw.timing.speed;
+        rail.duration_ = length / raw.timing.speed;
+        break;
+      case TimingMode::kDuration:
+        rail.start_ = raw.timing.start;
+        rail.duration_ = raw.timing.duration;
+        rail.ease_ = raw.timing.ease;
+        break;
+      case TimingMode::kDistanceKeys:
+        rail.key_offset_ = raw.timing.distance_keys.front().first;
+        rail.start_ = rail.key_offset_ + raw.timing.start;
+        rail.duration_ = raw.timing.distance_keys.back().first - rail.key_offset_;
+        rail.distance_keys_ = MonotoneCubic(raw.timing.distance_keys);
+        break;
+    }
+    rail.rmf_ = RotationMinimizingFrames(path, raw.orientation.up);
+    if (raw.orientation.mode == OrientationMode::kKeys) bake_rotation_keys(raw.orientation, path.closed(), &rail);
+    const double period = path.closed() ? length : 0.0;
+    if (!raw.roll.empty()) {
+      rail.roll_ = KeyCurve<double>(raw.roll, period);
+      rail.has_roll_ = true;
+    }
+    if (!raw.scale.empty()) {
+      rail.scale_ = KeyCurve<glm::dvec3>(raw.scale, period);
+      rail.has_scale_ = true;
+    }
+    rail.has_camera_ = raw.has_camera;
+    rail.camera_ = raw.camera;
+    if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
+      rail.yfov_ = KeyCurve<double>(raw.camera.yfov_keys, period);
+      rail.has_yfov_keys_ = true;
+    }
+    return rail;
+  }
+
+  static void set_target(BakedRail* rail, int index) { rail->target_rail_ = index; }
+
+ private:
+  static void bake_rotation_keys(const RailOrientation& o, bool closed, BakedRail* rail) {
+    std::vector<glm::dquat>& q = rail->rotations_;
+    for (const glm::dquat& r : o.rotations) q.push_back(normalized(r));
+    for (std::size_t i = 1; i < q.size(); ++i)
+      if (qdot(q[i - 1], q[i]) < 0.0) q[i] = -q[i];  // neighbours in one hemisphere
+    if (o.interpolation != RotationInterpolation::kCubic) return;
+    // Shoemake's squad inner points s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4);
+    // the ends of an open path use s = q (zero end slope), a closed path wraps.
+    const std::size_t n = q.size();
+    std::vector<glm::dquat>& s = rail->squad_inner_;
+    s.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool end = i == 0 || i + 1 == n;
+      if (end && !closed) {
+        s[i] = q[i];
+        continue;
+      }
+      // On a closed path the last key equals the first; their neighbours are q[n-2] and q[1].
+      const glm::dquat prev = i == 0 ? q[n - 2] : q[i - 1];
+      const glm::dquat next = i + 1 == n ? q[1] : q[i + 1];
+      const glm::dquat inv = glm::conjugate(q[i]);
+      glm::dquat a = inv * next, b = inv * prev;
+      if (a.w < 0.0) a = -a;
+      if (b.w < 0.0) b = -b;
+      const glm::dquat l = quat_log(a) + quat_log(b);
+      s[i] = normalized(q[i] * quat_exp(l * -0.25));
+    }
+  }
+};
+
+double BakedRail::wrap_time(double time, double* direction) const noexcept {
+  if (direction) *direction = 1.0;
+  const double t = time - start_;
+  const double T = duration_;
+  if (std::isnan(t) || !(T > 0.0)) return 0.0;
+  switch (wrap_) {
+    case WrapMode::kClamp: return std::clamp(t, 0.0, T);
+    case WrapMode::kLoop: return std::isfinite(t) ? floor_mod(t, T) : 0.0;
+    case WrapMode::kPingPong: {
+      if (!std::isfinite(t)) return 0.0;
+      const double m = floor_mod(t, 2.0 * T);
+      if (m <= T) return m;
+      if (direction) *direction = -1.0;
+      return 2.0 * T - m;
+    }
+  }
+  return 0.0;
+}
+
+BakedRail::Placement BakedRail::place(double time, RailCursor* cursor) const noexcept {
+  double direction = 1.0;
+  const double tau = wrap_time(time, &direction);
+  // Moving only inside the motion's span (a clamped rail before its start or after its end holds).
+  const double local = time - start_;
+  const bool moving = duration_ > 0.0 && (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+  Placement p;
+  const double L = path_.length();
+  double rate = 0.0;
+  switch (timing_mode_) {
+    case TimingMode::kKeys: {
+      p.at = path_.locate_time(path_.start_time() + tau);
+      p.distance = path_.distance_of(p.at);
+      p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
+      return p;
+    }
+    case TimingMode::kSpeed:
+      p.distance = std::min(speed_ * tau, L);
+      rate = speed_;
+      break;
+    case TimingMode::kDuration: {
+      const double x = duration_ > 0.0 ? tau / duration_ : 0.0;
+      p.distance = L * ease_value(ease_, x);
+      rate = duration_ > 0.0 ? L / duration_ * ease_slope(ease_, x) : 0.0;
+      break;
+    }
+    case TimingMode::kDistanceKeys:
+      p.distance = std::clamp(distance_keys_.value(key_offset_ + tau), 0.0, L);
+      rate = distance_keys_.slope(key_offset_ + tau);
+      break;
+  }
+  p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
+  p.speed = moving ? rate * direction : 0.0;
+  return p;
+}
+
+glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3& position, const glm::dvec3* target) const noexcept {
+  const ForwardAxis axis = orientation_.forward;
+  glm::dquat q(1.0, 0.0, 0.0, 0.0);
+  const glm::dvec3 tangent = path_.unit_tangent(p.at);
+  const bool has_tangent = tangent != glm::dvec3(0.0);
+  switch (orientation_.mode) {
+    case OrientationMode::kRmf:
+      if (has_tangent) q = frame_rotation(tangent, rmf_.normal_at(path_, p.at, p.distance), axis);
+      break;
+    case OrientationMode::kTangent:
+      if (has_tangent) {
+        // Where the tangent is parallel to up, the rotation-minimizing frame's up is used.
+        const glm::dvec3 up = perpendicular_up(tangent, orientation_.up, rmf_.normal_at(path_, p.at, p.distance));
+        q = frame_rotation(tangent, up, axis);
+      }
+      break;
+    case OrientationMode::kLookAt: {
+      const glm::dvec3 aim = (target ? *target : orientation_.target) - position;
+      const double length = norm(aim);
+      // Looking at a point it stands on, the rail looks along its tangent instead.
+      glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
+      if (forward == glm::dvec3(0.0)) break;
+      const glm::dvec3 fallback = has_tangent ? rmf_.normal_at(path_, p.at, p.distance) : glm::dvec3(0, 0, 1);
+      q = frame_rotation(forward, perpendicular_up(forward, orientation_.up, fallback), axis);
+      break;
+    }
+    case OrientationMode::kKeys: {
+      const std::size_t i = p.at.segment;
+      if (rotations_.empty()) break;
+      if (rotations_.size() == 1 || path_.segment_count() == 0) {
+        q = rotations_[0];
+        break;
+      }
+      const glm::dquat& a = rotations_[i];
+      const glm::dquat& b = rotations_[i + 1];
+      const double u = p.at.u;
+      if (u <= 0.0) q = a;
+      else if (u >= 1.0) q = b;
+      else if (squad_inner_.empty()) q = slerp_short(a, b, u);
+      else q = slerp_short(slerp_short(a, b, u), slerp_short(squad_inner_[i], squad_inner_[i + 1], u), 2.0 * u * (1.0 - u));
+      break;
+    }
+  }
+  if (has_roll_) {
+    const double roll = roll_.value(p.distance);
+    if (roll != 0.0) {
+      const glm::dvec3 forward_world = q * forward_axis_vector(axis);
+      q = normalized(glm::angleAxis(roll, forward_world) * q);
+    }
+  }
+  return q;
+}
+
+RailSample BakedRail::sample_once(double time, RailCursor* cursor, const glm::dvec3* target) const noexcept {
+  const Placement p = place(time, cursor);
+  RailSample s;
+  s.time = time;
+  s.distance = p.distance;
+  s.transform.position = path_.position(p.at);
+  s.transform.rotation = orientation(p, s.transform.position, target);
+  if (has_scale_) s.transform.scale = scale_.value(p.distance);
+  s.yfov = has_yfov_keys_ ? yfov_.value(p.distance) : camera_.yfov;
+  s.znear = camera_.znear;
+  s.zfar = camera_.zfar;
+  if (timing_mode_ == TimingMode::kKeys) {
+    double direction = 1.0;
+    const double tau = wrap_time(time, &direction);
+    const double local = time - start_;
+    const bool moving = duration_ > 0.0 && (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+    if (moving) s.velocity = path_.evaluate_time(path_.start_time() + tau).d1 * direction;
+  } else {
+    s.velocity = path_.unit_tangent(p.at) * p.speed;
+  }
+  return s;
+}
+
+RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
+  RailSample s = sample_once(time, cursor, target_position);
+  // Angular velocity by a central difference of the orientation over +-h (second order).
+  const double h = 1e-4 * std::max(1.0, duration_);
+  if (std::isfinite(time)) {
+    const glm::dquat a = sample_once(time - h, nullptr, target_position).transform.rotation;
+    const glm::dquat b = sample_once(time + h, nullptr, target_position).transform.rotation;
+    glm::dquat d = b * glm::conjugate(a);
+    if (d.w < 0.0) d = -d;
+    const glm::dquat l = quat_log(normalized(d));  // half the rotation angle times the axis
+    s.angular_velocity = glm::dvec3(l.x, l.y, l.z) * (2.0 / (2.0 * h));
+  }
+  return s;
+}
+
+glm::dvec3 BakedRail::position_at(double time) const noexcept { return path_.position(place(time, nullptr).at); }
+
+Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options) {
+  return RailBuilderAccess::build(rail, path, options);
+}
+
+int RailSet::find(const std::string& name) const noexcept {
+  for (std::size_t i = 0; i < rails_.size(); ++i)
+    if (rails_[i].name() == name) return static_cast<int>(i);
+  return -1;
+}
+
+RailSample RailSet::sample(std::size_t index, double time, RailCursor* cursor) const noexcept {
+  PATHRAIL_ASSERT(index < rails_.size(), "rail index out of range");
+  const BakedRail& rail = rails_[index];
+  if (rail.target_rail_index() >= 0) {
+    const glm::dvec3 target = rails_[static_cast<std::size_t>(rail.target_rail_index())].position_at(time);
+    return rail.sample(time, cursor, &target);
+  }
+  return rail.sample(time, cursor);
+}
+
+void RailSet::sample_all(double time, RailSample* out, std::size_t out_size) const noexcept {
+  PATHRAIL_ASSERT(out_size >= rails_.size(), "output span too small");
+  for (std::size_t i = 0; i < rails_.size() && i < out_size; ++i) out[i] = sample(i, time);
+}
+
+Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                               const BuildOptions& options) {
+  RailSet set;
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    const std::string prefix = "/rails/" + std::to_string(i) + "/";
+    const RawPath* path = nullptr;
+    std::size_t path_index = 0;
+    for (std::size_t j = 0; j < paths.size(); ++j)
+      if (paths[j].name == rails[i].path) {
+        path = &paths[j];
+        path_index = j;
+      }
+    if (!path) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rails[i].path + "'");
+    Status path_status = path->validate();
+    if (!path_status) return path_status.with_location_prefix("/paths/" + std::to_string(path_index) + "/");
+    Result<BakedRail> rail = build_rail(rails[i], *path, options);
+    if (!rail) return rail.status().with_location_prefix(prefix);
+    set.rails_.push_back(std::move(rail).value());
+  }
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    const std::string& target = rails[i].orientation.target_rail;
+    if (rails[i].orientation.mode != OrientationMode::kLookAt || target.empty()) continue;
+    const int index = set.find(target);
+    if (index < 0 || static_cast<std::size_t>(index) == i)
+      return Status(ErrorCode::kUnresolvedName, "/rails/" + std::to_string(i) + "/orientation/target_rail",
+                    "no other rail named '" + target + "'");
+    RailBuilderAccess::set_target(&set.rails_[i], index);
+  }
+  return set;
+}
+
+}  // namespace pathrail

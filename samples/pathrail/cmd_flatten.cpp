@@ -1,0 +1,98 @@
+// pathrail flatten FILE (--tolerance T | --max-length L) [--max-depth D] [--stats] [-o OUT]
+#include <cstdio>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "drawing_support.hpp"
+#include "pathrail/flatten.hpp"
+#include "pathrail/path_builder.hpp"
+
+namespace pathrail::cli {
+
+namespace {
+double positive_number(const Args& args, const char* flag) {
+  const std::optional<std::string> text = args.value(flag);
+  if (!text) return 0.0;
+  const std::optional<double> v = parse_number(*text);
+  if (!v || !(*v > 0.0) || !(*v < 1e300)) usage_error(std::string(flag) + ": '" + *text + "' is not a finite number > 0");
+  return *v;
+}
+}  // namespace
+
+int run_flatten(const Argv& argv) {
+  const Args args(argv, {"--tolerance", "--max-length", "--max-depth", "-o"}, {"--stats"});
+  if (args.positional().size() != 1) usage_error("expected one FILE");
+  FlattenOptions options;
+  options.tolerance = positive_number(args, "--tolerance");
+  options.max_segment_length = positive_number(args, "--max-length");
+  if (options.tolerance == 0.0 && options.max_segment_length == 0.0)
+    usage_error("--tolerance T (or --max-length L) is required");
+  if (const std::optional<std::string> depth = args.value("--max-depth")) {
+    const long long d = parse_count(*depth, "--max-depth");
+    if (d > 40) usage_error("--max-depth: at most 40");
+    options.max_depth = static_cast<int>(d);
+  }
+  const std::string& filename = args.positional()[0];
+  const RailFile file = load_rail_file(filename);
+  reject_step_paths(file, filename, "flatten");
+
+  std::vector<RawPath> paths;
+  for (std::size_t i = 0; i < file.paths.size(); ++i) {
+    const RawPath& raw = file.paths[i];
+    Result<BakedPath> built = build_path(raw);
+    if (!built) input_error(filename + ": /paths/" + std::to_string(i) + "/" + built.status().to_string());
+    const BakedPath& path = built.value();
+    Result<Polyline> line = flatten_path(path, options);
+    if (!line) input_error(filename + ": /paths/" + std::to_string(i) + ": " + line.status().to_string());
+    const Polyline& poly = line.value();
+    if (!poly.rules_met)
+      std::fprintf(stderr, "%s: warning: /paths/%zu: the depth cap (%d) stopped flattening '%s' before the rule held\n",
+                   filename.c_str(), i, options.max_depth, raw.name.c_str());
+    RawPath out;
+    out.name = raw.name;
+    out.kind = PathKind::kLinear;
+    out.closed = raw.closed;
+    out.dimensions = raw.dimensions;
+    const std::size_t count = raw.closed ? poly.points.size() - 1 : poly.points.size();
+    if (path.has_times()) {
+      // Each vertex at the path time it was taken from, so timing survives flattening.
+      for (std::size_t k = 0; k < poly.points.size(); ++k) {
+        const double p = poly.params[k];
+        SegmentLocation at = path.locate_param(p);
+        if (k + 1 == poly.points.size()) at = {path.segment_count() - 1, 1.0};
+        out.times.push_back(path.time_of(at));
+      }
+      for (std::size_t k = 0; k < count; ++k) out.points.push_back(poly.points[k]);
+      bool increasing = true;
+      for (std::size_t k = 1; k < out.times.size(); ++k) increasing = increasing && out.times[k] > out.times[k - 1];
+      if (!increasing) {
+        std::fprintf(stderr, "%s: warning: /paths/%zu: vertex times of '%s' do not strictly increase; times dropped\n",
+                     filename.c_str(), i, raw.name.c_str());
+        out.times.clear();
+      }
+    } else {
+      // Without times the vertices are the knots; exact repeats (zero-length pieces) are dropped.
+      for (std::size_t k = 0; k < count; ++k)
+        if (out.points.empty() || poly.points[k] != out.points.back()) out.points.push_back(poly.points[k]);
+      if (raw.closed && out.points.size() > 1 && out.points.back() == out.points.front()) out.points.pop_back();
+      while (out.points.size() < 2) out.points.push_back(out.points.back());
+    }
+    if (args.has("--stats")) {
+      Result<Polyline> uniform = flatten_path_uniform(path, options.tolerance > 0.0 ? options.tolerance : 1.0);
+      std::fprintf(stderr, "%s: path '%s': %zu Bezier segments -> %zu polyline vertices", filename.c_str(),
+                   raw.name.c_str(), path.segment_count(), out.points.size());
+      if (options.tolerance > 0.0 && uniform)
+        std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform.value().points.size() - (raw.closed ? 1 : 0));
+      std::fprintf(stderr, "\n");
+    }
+    paths.push_back(std::move(out));
+  }
+  const RailFile result = with_surviving_rails(file, std::move(paths), filename, "flatten");
+  Result<std::string> text = write_rail_json(result);
+  if (!text) input_error(filename + ": " + text.status().to_string());
+  emit(args.value("-o"), text.value());
+  return kExitOk;
+}
+
+}  // namespace pathrail::cli

@@ -1,0 +1,52 @@
+// pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]
+//                 [--format csv|json] [--velocity] [-o OUT]
+#include <cmath>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pathrail/baked_rail.hpp"
+#include "sample_table.hpp"
+
+namespace pathrail::cli {
+
+int run_sample(const Argv& argv) {
+  const Args args(argv, {"--rail", "--fps", "--start", "--frames", "--duration", "--format", "-o"}, {"--velocity"});
+  if (args.positional().size() != 1) usage_error("expected one FILE");
+  if (args.has("--frames") && args.has("--duration")) usage_error("give --frames or --duration, not both");
+  const std::string format = args.value("--format").value_or("csv");
+  if (format != "csv" && format != "json") usage_error("--format must be csv or json");
+  double fps = 60.0;
+  if (auto v = args.value("--fps")) {
+    const auto f = parse_number(*v);
+    if (!f || !(*f > 0.0) || !std::isfinite(*f)) usage_error("--fps must be a positive number");
+    fps = *f;
+  }
+  std::optional<double> start;
+  if (auto v = args.value("--start")) {
+    start = parse_number(*v);
+    if (!start || !std::isfinite(*start)) usage_error("--start must be a finite number");
+  }
+  std::optional<double> duration;
+  if (auto v = args.value("--duration")) {
+    duration = parse_number(*v);
+    if (!duration || !(*duration >= 0.0) || !std::isfinite(*duration)) usage_error("--duration must be a non-negative number");
+  }
+  long long frames = -1;
+  if (auto v = args.value("--frames")) frames = parse_count(*v, "--frames");
+
+  const std::string& filename = args.positional()[0];
+  const RailFile file = load_rail_file(filename);
+  const RawRail& chosen = select_rail(file, filename, args.value("--rail"));
+  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  if (!set) input_error(filename + ": " + set.status().to_string());
+  const int index = set->find(chosen.name);
+  const BakedRail& rail = set->rails()[static_cast<std::size_t>(index)];
+
+  const double t0 = start.value_or(rail.start_time());
+  const Table table = sample_table(set.value(), static_cast<std::size_t>(index), fps, t0, frames, duration, args.has("--velocity"));
+  emit(args.value("-o"), format == "csv" ? table.to_csv() : table.to_json());
+  return kExitOk;
+}
+
+}  // namespace pathrail::cli

@@ -1,0 +1,22 @@
+// Shared by `flatten` and `subdivide`: assembling the output rail file whose paths are all kind
+// linear, keeping only the rails that are still valid on the new paths (warning about the rest).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pathrail/json.hpp"
+
+namespace pathrail::cli {
+
+/// Exits 1 ("FILE: /paths/I/kind: ...") when path I is a step path: it jumps, so neither a
+/// polyline nor a control polygon of it means anything.
+void reject_step_paths(const RailFile& file, const std::string& filename, const char* verb);
+
+/// A rail file with `paths` (same order and names as the input) and the input's rails that stay
+/// valid on them (validate_rail_against_path, and a look-at target_rail that is itself kept). Each
+/// dropped rail is one stderr line: "FILE: warning: /rails/I: rail 'NAME' dropped: REASON".
+RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths, const std::string& filename,
+                              const char* verb);
+
+}  // namespace pathrail::cli

@@ -1,0 +1,125 @@
+// The flatten, subdivide and convert --to svg verbs: output files, exit codes, warnings.
+#include <string>
+
+#include "cli_runner.hpp"
+#include "pathrail/json.hpp"
+#include "pathrail/path_builder.hpp"
+#include "test_helpers.hpp"
+#include "xml_check.hpp"
+
+using namespace pathrail;
+
+namespace {
+const std::string kDemo = std::string(PATHRAIL_SAMPLES_DATA) + "/camera_rail.json";
+
+RailFile read_back(const std::string& text) {
+  Result<RailFile> file = read_rail_json(text);
+  INFO(file.status().to_string());
+  REQUIRE(file.ok());
+  return std::move(file).value();
+}
+}  // namespace
+
+TEST_SUITE("DrawingCli") {
+  TEST_CASE("flatten and subdivide have --help and reject bad command-line values with exit 2") {
+    for (const char* verb : {"flatten", "subdivide"}) {
+      const CliResult r = run_cli(std::string(verb) + " --help");
+      CHECK(r.exit_code == 0);
+      CHECK(r.out.find("pathrail " + std::string(verb)) != std::string::npos);
+    }
+    CHECK(run_cli("flatten " + kDemo).exit_code == 2);
+    CHECK(run_cli("flatten " + kDemo + " --tolerance -1").exit_code == 2);
+    CHECK(run_cli("flatten " + kDemo + " --tolerance abc").exit_code == 2);
+    CHECK(run_cli("subdivide " + kDemo).exit_code == 2);
+    CHECK(run_cli("subdivide " + kDemo + " --levels 2 --scheme loop").exit_code == 2);
+    CHECK(run_cli("subdivide " + kDemo + " --levels 2 --scheme custom").exit_code == 2);
+    CHECK(run_cli("subdivide " + kDemo + " --levels 2 --weights 0.25,0.5,0.25").exit_code == 2);
+    const CliResult bad = run_cli("subdivide " + kDemo + " --levels 2 --scheme custom --weights 0.3,0.3,0.3");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("must sum to 1 within 1e-12") != std::string::npos);
+    CHECK(run_cli("convert " + kDemo + " --to svg --plane zx").exit_code == 2);
+    CHECK(run_cli("convert " + kDemo + " --to svg --layers sparkles").exit_code == 2);
+  }
+
+  TEST_CASE("flatten writes linear paths with the same names, closure and times; rails kept when valid") {
+    const std::string out = write_temp_file("flat.json", "");
+    const CliResult r = run_cli("flatten " + kDemo + " --tolerance 0.01 --stats -o '" + out + "'");
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("polyline vertices") != std::string::npos);
+    const RailFile file = read_back(read_file(out));
+    REQUIRE(file.paths.size() == 2);
+    CHECK(file.paths[0].name == "flythrough");
+    CHECK(file.paths[0].kind == PathKind::kLinear);
+    CHECK(file.paths[0].closed);
+    CHECK(file.paths[1].name == "crane");
+    CHECK(file.paths[1].kind == PathKind::kLinear);
+    CHECK(file.paths[1].times.size() == file.paths[1].points.size());
+    CHECK(file.paths[1].times.front() == 0.0);
+    CHECK(file.paths[1].times.back() == 5.0);
+    CHECK(file.rails.size() == 2);
+    CHECK(file.paths[0].points.size() > 20);
+  }
+
+  TEST_CASE("rails that become invalid are dropped with a warning, step paths are bad input") {
+    const std::string keyed = write_temp_file("keyed.json", R"({"pathrail": 1, "paths": [
+      {"name": "p", "kind": "catmull-rom", "points": [[0, 0, 0], [4, 0, 1], [8, 2, 1]]}],
+      "rails": [{"name": "r", "path": "p", "orientation": {"mode": "keys",
+        "rotations": [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 1]]}}]})");
+    const CliResult r = run_cli("flatten '" + keyed + "' --tolerance 0.001");
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("warning: /rails/0: rail 'r' dropped") != std::string::npos);
+    CHECK(read_back(r.out).rails.empty());
+    const CliResult s = run_cli("subdivide '" + keyed + "' --levels 1");
+    REQUIRE(s.exit_code == 0);
+    CHECK(s.err.find("rail 'r' dropped") != std::string::npos);
+    const std::string step = write_temp_file("step.json", R"({"pathrail": 1, "paths": [
+      {"name": "s", "kind": "step", "points": [[0, 0, 0], [1, 0, 0]]}]})");
+    for (const std::string& cmd : {std::string("flatten '") + step + "' --tolerance 0.1",
+                                   std::string("subdivide '") + step + "' --levels 1"}) {
+      const CliResult e = run_cli(cmd);
+      CHECK(e.exit_code == 1);
+      CHECK(e.err.find(step + ": /paths/0/kind: path 's' is a step path") == 0);
+    }
+  }
+
+  TEST_CASE("subdivide bspline with --limit puts the points on the runtime bspline curve") {
+    const std::string file = write_temp_file("bs.json", R"({"pathrail": 1, "paths": [
+      {"name": "loop", "kind": "bspline", "closed": true, "points": [[0, 0], [4, 0], [5, 3], [1, 4]]}]})");
+    const CliResult r = run_cli("subdivide '" + file + "' --levels 3 --limit");
+    REQUIRE(r.exit_code == 0);
+    const RailFile out = read_back(r.out);
+    REQUIRE(out.paths.size() == 1);
+    CHECK(out.paths[0].dimensions == 2);
+    CHECK(out.paths[0].closed);
+    REQUIRE(out.paths[0].points.size() == 32);
+    RawPath raw;
+    raw.kind = PathKind::kBSpline;
+    raw.closed = true;
+    raw.points = {{0, 0, 0}, {4, 0, 0}, {5, 3, 0}, {1, 4, 0}};
+    const BakedPath curve = std::move(build_path(raw)).value();
+    for (std::size_t j = 0; j < 32; ++j)
+      CHECK_VEC3_NEAR(out.paths[0].points[j], curve.evaluate_param(static_cast<double>(j) / 8.0).position, 1e-12);
+    const CliResult chaikin = run_cli("subdivide '" + file + "' --levels 2 --scheme chaikin");
+    CHECK(chaikin.exit_code == 0);
+    CHECK(read_back(chaikin.out).paths[0].points.size() == 16);
+  }
+
+  TEST_CASE("convert --to svg writes a well-formed picture, and demo writes one too") {
+    const std::string out = write_temp_file("demo.svg", "");
+    const CliResult r = run_cli("convert " + kDemo + " --to svg --plane xz --layers all -o '" + out + "'");
+    REQUIRE(r.exit_code == 0);
+    const XmlCheck xml = check_xml(read_file(out));
+    INFO(xml.error);
+    CHECK(xml.ok);
+    const CliResult one = run_cli("convert " + kDemo + " --to svg --path crane");
+    REQUIRE(one.exit_code == 0);
+    CHECK(one.out.find("crane (hermite)") != std::string::npos);
+    CHECK(one.out.find("flythrough") == std::string::npos);
+    CHECK(run_cli("convert " + kDemo + " --to svg --path nothing").exit_code == 1);
+    const std::string dir = std::string(PATHRAIL_TEST_OUTPUT) + "/demo_out";
+    const CliResult demo = run_cli("demo --out '" + dir + "'");
+    REQUIRE(demo.exit_code == 0);
+    CHECK(demo.out.find("camera_rail.svg") != std::string::npos);
+    CHECK(check_xml(read_file(dir + "/camera_rail.svg")).ok);
+  }
+}
