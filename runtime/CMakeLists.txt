@@ -21,6 +21,7 @@ add_library(pathrail_runtime
   src/subdivision_curve.cpp
   src/svg.cpp
   src/detail/arc_length_quadrature.cpp
+  src/batch_eval.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)
 set_target_properties(pathrail_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME pathrail_runtime)

@@ -1,1 +1,12 @@
 add_subdirectory(pathrail)
+
+# The README's C++ example, built and run as a test.
+add_executable(pathrail_hello_rail hello_rail/main.cpp)
+target_link_libraries(pathrail_hello_rail PRIVATE pathrail::runtime)
+pathrail_set_warnings(pathrail_hello_rail)
+if(PATHRAIL_BUILD_TESTS)
+  add_test(NAME sample.hello_rail COMMAND pathrail_hello_rail)
+  set_tests_properties(sample.hello_rail PROPERTIES PASS_REGULAR_EXPRESSION "rail length 12\\.[0-9]+, duration 6\\.[0-9]+ s")
+  add_test(NAME sample.demo COMMAND pathrail demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo-test)
+  set_tests_properties(sample.demo PROPERTIES PASS_REGULAR_EXPRESSION "camera.samples.csv")
+endif()

@@ -20,6 +20,33 @@ double distance_to_segment(const glm::dvec3& q, const glm::dvec3& a, const glm::
   return glm::length(q - (a + t * ab));
 }
 
+// max over u in [0, 1] of 3 u (1 - u) ((1 - u) a + u b) for a, b >= 0: the largest size of a cubic
+// Bézier with control points 0, e1, e2, 0 given |e1| = a and |e2| = b (triangle inequality), at
+// most 3/4 max(a, b) and 4/9 of it when one is zero.
+double bump_max(double a, double b) {
+  auto g = [&](double u) { return 3.0 * u * (1.0 - u) * ((1.0 - u) * a + u * b); };
+  double best = std::max(g(0.5), 0.0);
+  // g'(u) / 3 = 3 (a - b) u^2 + (2 b - 4 a) u + a
+  const double qa = 3.0 * (a - b), qb = 2.0 * b - 4.0 * a, qc = a;
+  if (qa == 0.0) {
+    if (qb != 0.0) {
+      const double u = -qc / qb;
+      if (u >= 0.0 && u <= 1.0) best = std::max(best, g(u));
+    }
+  } else {
+    const double disc = qb * qb - 4.0 * qa * qc;
+    if (disc >= 0.0) {
+      const double r = std::sqrt(disc);
+      for (double u : {(-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa)})
+        if (u >= 0.0 && u <= 1.0) best = std::max(best, g(u));
+    }
+  }
+  // Guard against rounding in the root: never report less than the sampled maximum, never more
+  // than the simple bound.
+  best = std::max(best, std::max(g(1.0 / 3.0), g(2.0 / 3.0)));
+  return std::min(best * (1.0 + 1e-12), 0.75 * std::max(a, b));
+}
+
 double polygon_length(const BezierSegment& s) {
   return glm::length(s.p[1] - s.p[0]) + glm::length(s.p[2] - s.p[1]) + glm::length(s.p[3] - s.p[2]);
 }
@@ -94,7 +121,7 @@ double flatness(const BezierSegment& s) noexcept {
   // so its largest value on the curve is at p1 or p2; the same bound holds chord -> curve since the
   // curve's projection runs continuously from p0 to p3.
   const double hull = std::max(distance_to_segment(p1, p0, p3), distance_to_segment(p2, p0, p3));
-  // p(u) - chord(u) is a cubic Bézier with control points 0, e1, e2, 0, at most 3/4 max|e|.
+  // p(u) - chord(u) is a cubic Bézier with control points 0, e1, e2, 0: see bump_max.
   glm::dvec3 e1 = p1 - (2.0 * p0 + p3) / 3.0;
   glm::dvec3 e2 = p2 - (p0 + 2.0 * p3) / 3.0;
   const glm::dvec3 chord = p3 - p0;
@@ -108,7 +135,7 @@ double flatness(const BezierSegment& s) noexcept {
       e2 -= (glm::dot(e2, chord) / len2) * chord;
     }
   }
-  const double param = 0.75 * std::max(glm::length(e1), glm::length(e2));
+  const double param = bump_max(glm::length(e1), glm::length(e2));
   return std::min(hull, param);
 }
 

@@ -82,8 +82,12 @@ double forward_difference_error_bound(const BezierSegment& segment, std::size_t 
   for (int axis = 0; axis < 3; ++axis)
     s = std::max(s, std::fabs(c[1][axis]) + std::fabs(c[2][axis]) + std::fabs(c[3][axis]));
   const std::size_t k = options.reanchor_every == 0 ? steps : std::min(steps, options.reanchor_every);
+  double m = 0.0;
+  for (const glm::dvec3& p : segment.p)
+    for (int axis = 0; axis < 3; ++axis) m = std::max(m, std::fabs(p[axis]));
   const double eps = single_precision ? 0x1.0p-24 : 0x1.0p-53;
-  return eps * (7.0 * static_cast<double>(k) + 32.0) * s;
+  const double rounding = 8.0 * 0x1.0p-53 * m + (single_precision ? 0x1.0p-24 * m : 0.0);
+  return eps * (7.0 * static_cast<double>(k) + 32.0) * s + rounding;
 }
 
 }  // namespace pathrail

@@ -22,7 +22,7 @@ int count_lines(const std::string& s) {
 
 TEST_SUITE("Cli") {
   TEST_CASE("every verb has --help, and unknown verbs or options are usage errors (exit 2)") {
-    for (const char* verb : {"inspect", "convert", "eval", "demo"}) {
+    for (const char* verb : {"inspect", "convert", "eval", "sample", "compare", "demo"}) {
       const CliResult r = run_cli(std::string(verb) + " --help");
       CHECK(r.exit_code == 0);
       CHECK(r.out.find("pathrail " + std::string(verb)) != std::string::npos);
@@ -163,5 +163,119 @@ TEST_SUITE("Cli") {
     CHECK(r.exit_code == 0);
     CHECK(r.out.find(dir + "/camera_rail.bezier.json") != std::string::npos);
     CHECK(file_exists(dir + "/camera_rail.bezier.json"));
+  }
+}
+
+TEST_SUITE("CliSample") {
+  TEST_CASE("sample prints the columns of DESIGN.md 7, frame k at start + k / fps") {
+    const CliResult r = run_cli("sample " + kDemo + " --rail camera --fps 30 --frames 4");
+    REQUIRE(r.exit_code == 0);
+    const std::string header = "frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz,yfov\n";
+    REQUIRE(r.out.substr(0, header.size()) == header);
+    CHECK(count_lines(r.out) == 5);
+    CHECK(r.out.find("\n0,0,0,0,2,10,") != std::string::npos);
+    // Speed 4 units/s: distance = 4 t; frame 3 at t = 3/30 = 0.1.
+    CHECK(r.out.find("\n3,0.1,0.4,") != std::string::npos);
+    const CliResult v = run_cli("sample " + kDemo + " --rail crane_camera --frames 1 --velocity --format json");
+    REQUIRE(v.exit_code == 0);
+    CHECK(v.out.find("\"columns\": [\"frame\", \"time\", \"distance\", \"px\", \"py\", \"pz\", \"qx\", \"qy\", \"qz\", \"qw\", "
+                     "\"sx\", \"sy\", \"sz\", \"yfov\", \"vx\", \"vy\", \"vz\", \"wx\", \"wy\", \"wz\"]") == 1);
+  }
+
+  TEST_CASE("sample --duration S gives floor(S fps + 1e-9) + 1 frames, the default the whole rail") {
+    const CliResult r = run_cli("sample " + kDemo + " --rail crane_camera --duration 0.1 --fps 30");
+    REQUIRE(r.exit_code == 0);
+    CHECK(count_lines(r.out) == 1 + 4);  // k = 0 .. 3 (0.1 * 30 = 3 up to rounding)
+    const CliResult whole = run_cli("sample " + kDemo + " --rail crane_camera --fps 10");
+    REQUIRE(whole.exit_code == 0);
+    CHECK(count_lines(whole.out) == 1 + 51);  // 5 s at 10 fps: k = 0 .. 50
+    // Past the end of a clamp rail every channel holds its end value: the last point (3, 8, -8).
+    CHECK(whole.out.find("\n50,5,") != std::string::npos);
+    const CliResult after = run_cli("sample " + kDemo + " --rail crane_camera --start 9 --frames 1");
+    CHECK(after.out.find("\n0,9,13.86") != std::string::npos);
+    CHECK(after.out.find(",3,8,-8,") != std::string::npos);
+  }
+
+  TEST_CASE("sample usage errors and choosing a rail") {
+    CHECK(run_cli("sample " + kDemo + " --frames 3").exit_code == 1);  // two rails, none chosen
+    CHECK(run_cli("sample " + kDemo + " --rail nope --frames 3").exit_code == 1);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --fps 0").exit_code == 2);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --frames 3 --duration 2").exit_code == 2);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --frames -3").exit_code == 2);
+  }
+
+  TEST_CASE("compare: equal files, a tolerance, quaternion sign, the first differing frame and column") {
+    const std::string a = std::string(PATHRAIL_TEST_OUTPUT) + "/golden_a.csv";
+    REQUIRE(run_cli("sample " + kDemo + " --rail camera --frames 20 -o '" + a + "'").exit_code == 0);
+    CHECK(run_cli("compare '" + a + "' '" + a + "'").exit_code == 0);
+    std::string text = read_file(a);
+    // Change frame 7's py slightly, and flip the sign of frame 2's quaternion.
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t end = text.find('\n', start);
+      lines.push_back(text.substr(start, end - start));
+      start = end + 1;
+    }
+    auto set_cell = [&](std::size_t line, std::size_t column, const std::string& value) {
+      std::vector<std::string> cells;
+      std::size_t s = 0;
+      while (true) {
+        const std::size_t c = lines[line].find(',', s);
+        cells.push_back(lines[line].substr(s, c == std::string::npos ? std::string::npos : c - s));
+        if (c == std::string::npos) break;
+        s = c + 1;
+      }
+      cells[column] = value;
+      std::string joined;
+      for (std::size_t i = 0; i < cells.size(); ++i) joined += (i ? "," : "") + cells[i];
+      lines[line] = joined;
+    };
+    auto cell = [&](std::size_t line, std::size_t column) {
+      std::size_t s = 0;
+      for (std::size_t i = 0; i < column; ++i) s = lines[line].find(',', s) + 1;
+      return std::stod(lines[line].substr(s, lines[line].find(',', s) - s));
+    };
+    for (std::size_t c = 6; c <= 9; ++c) set_cell(3, c, std::to_string(-cell(3, c)));  // frame 2, q -> -q (rounded)
+    set_cell(8, 4, std::to_string(cell(8, 4) + 1e-3));                                  // frame 7, py
+    std::string changed;
+    for (const std::string& l : lines) changed += l + "\n";
+    const std::string b = write_temp_file("golden_b.csv", changed);
+    const CliResult r = run_cli("compare '" + a + "' '" + b + "' --tol 1e-5");
+    CHECK(r.exit_code == 1);
+    CHECK(r.out.find("frame 7, column py") == 0);
+    CHECK(run_cli("compare '" + a + "' '" + b + "' --tol 1e-2").exit_code == 0);
+    // JSON against CSV of the same frames compares equal.
+    const std::string j = std::string(PATHRAIL_TEST_OUTPUT) + "/golden_a.json";
+    REQUIRE(run_cli("sample " + kDemo + " --rail camera --frames 20 --format json -o '" + j + "'").exit_code == 0);
+    CHECK(run_cli("compare '" + a + "' '" + j + "'").exit_code == 0);
+    // Trouble is exit 2.
+    CHECK(run_cli("compare '" + a + "' /nonexistent.csv").exit_code == 2);
+    CHECK(run_cli("compare '" + a + "'").exit_code == 2);
+  }
+
+  TEST_CASE("eval --distance: equally spaced points along the path, bad input past the end") {
+    const std::string file = write_temp_file("line.json", R"({"pathrail": 1, "paths": [
+      {"name": "l", "kind": "bezier", "points": [[0, 0, 0], [0.5, 0, 0], [3, 0, 0], [4, 0, 0]]}]})");
+    const CliResult r = run_cli("eval '" + file + "' --distance 0,1,2,4 --derivatives");
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("distance,px,py,pz,dx,dy,dz,ddx,ddy,ddz\n0,0,0,0,1,0,0,") == 0);
+    CHECK(r.out.find("\n4,4,0,0,1,0,0,") != std::string::npos);
+    const CliResult exact = run_cli("eval '" + file + "' --distance 1 --exact");
+    CHECK(exact.out.find("\n1,1,0,0\n") != std::string::npos);
+    CHECK(run_cli("eval '" + file + "' --distance 4.5").exit_code == 1);
+  }
+}
+
+TEST_SUITE("Readme") {
+  TEST_CASE("the README's C++ example is samples/hello_rail/main.cpp verbatim") {
+    const std::string readme = read_file(std::string(PATHRAIL_SOURCE_DIR) + "/README.md");
+    const std::string code = read_file(std::string(PATHRAIL_SOURCE_DIR) + "/samples/hello_rail/main.cpp");
+    const std::string begin = "<!-- hello_rail:begin -->\n```cpp\n";
+    const std::size_t at = readme.find(begin);
+    REQUIRE(at != std::string::npos);
+    const std::size_t end = readme.find("```\n<!-- hello_rail:end -->", at);
+    REQUIRE(end != std::string::npos);
+    CHECK(readme.substr(at + begin.size(), end - at - begin.size()) == code);
   }
 }

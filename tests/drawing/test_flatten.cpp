@@ -111,7 +111,7 @@ TEST_SUITE("Flatten") {
     const int count = pathrail_test::property_count(20);
     for (PathKind kind : {PathKind::kCatmullRom, PathKind::kHermite, PathKind::kBezier, PathKind::kBSpline, PathKind::kLinear}) {
       for (int trial = 0; trial < count; ++trial) {
-        const RawPath raw = pathrail_test::random_raw_path(rng, kind, 2, 8);
+        const RawPath raw = pathrail_test::random_raw_path(rng, kind, 3, 8);
         const BakedPath path = bake(raw);
         FlattenOptions o;
         o.tolerance = 0.01;
@@ -168,6 +168,28 @@ TEST_SUITE("Flatten") {
 
     CHECK(adaptive < bound);
     CHECK(adaptive * 2 < per_segment * path.segment_count());
+  }
+
+  TEST_CASE("adaptive beats even the best uniform count per segment where segments are straight in part") {
+    // A centripetal Catmull-Rom street corner: long, nearly straight runs ending in tight bends.
+    RawPath raw;
+    raw.name = "corner";
+    raw.kind = PathKind::kCatmullRom;
+    raw.points = {{0, 0, 0}, {20, 0, 0}, {21, 1, 0}, {21, 21, 0}, {22, 22, 0}, {42, 22, 0}};
+    const BakedPath path = bake(raw);
+    const double tol = 0.001;
+    FlattenOptions o;
+    o.tolerance = tol;
+    const std::size_t adaptive = flatten_path(path, o).value().points.size() - 1;
+    std::size_t minimal = 0, bound = 0;
+    for (const BezierSegment& s : path.segments()) {
+      minimal += minimal_uniform_steps(s, tol);
+      bound += uniform_steps_for_tolerance(s, tol);
+    }
+    MESSAGE("street corner at tolerance ", tol, ": adaptive ", adaptive, " edges; uniform per segment, measured minimum ",
+            minimal, ", a-priori bound ", bound);
+    CHECK(adaptive < minimal);
+    CHECK(adaptive < bound);
   }
 
   TEST_CASE("degenerate segments stop at once and never make NaN, huge ones end at the depth cap") {

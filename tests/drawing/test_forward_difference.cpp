@@ -24,12 +24,6 @@ double drift(const BezierSegment& s, std::size_t steps, const ForwardDifferenceO
   return worst;
 }
 
-double max_abs(const BezierSegment& s) {
-  double m = 0.0;
-  for (const glm::dvec3& p : s.p) m = std::fmax(m, std::fmax(std::fabs(p.x), std::fmax(std::fabs(p.y), std::fabs(p.z))));
-  return m;
-}
-
 const BezierSegment kUnit = {{glm::dvec3(0, 0, 0), glm::dvec3(0.3, 1.0, 0.2), glm::dvec3(0.9, -0.4, 0.7), glm::dvec3(1, 0.5, 0)}};
 }  // namespace
 
@@ -61,9 +55,8 @@ TEST_SUITE("ForwardDifference") {
           INFO("trial ", trial, " steps ", steps, " every ", every);
           const double d = drift<glm::dvec3>(s, steps, o);
           CHECK(d <= forward_difference_error_bound(s, steps, o, false));
-          // Float: the bound plus the one final rounding of the absolute position.
           const double f = drift<glm::vec3>(s, steps, o);
-          CHECK(f <= forward_difference_error_bound(s, steps, o, true) + 0x1.0p-24 * 2.0 * max_abs(s));
+          CHECK(f <= forward_difference_error_bound(s, steps, o, true));
         }
       }
     }
@@ -75,12 +68,12 @@ TEST_SUITE("ForwardDifference") {
     const std::size_t steps = 200000;
     const double loose = drift<glm::vec3>(kUnit, steps, plain);
     const double tight = drift<glm::vec3>(kUnit, steps, anchored);
-    CHECK(tight <= forward_difference_error_bound(kUnit, steps, anchored, true) + 0x1.0p-24 * 2.0);
+    CHECK(tight <= forward_difference_error_bound(kUnit, steps, anchored, true));
     CHECK(tight * 100.0 < loose);  // measured: ~1e-7 vs ~3e-3
     // 1e4 units from the origin the float result keeps float's resolution there (work is relative).
     BezierSegment far = kUnit;
     for (glm::dvec3& p : far.p) p += glm::dvec3(1e4, -1e4, 1e4);
-    CHECK(drift<glm::vec3>(far, 1000, anchored) <= forward_difference_error_bound(far, 1000, anchored, true) + 0x1.0p-24 * 2.0 * 1e4);
+    CHECK(drift<glm::vec3>(far, 1000, anchored) <= forward_difference_error_bound(far, 1000, anchored, true));
   }
 
   TEST_CASE("measured drift of forward differencing at 10^3 .. 10^6 steps, float and double") {
@@ -93,8 +86,8 @@ TEST_SUITE("ForwardDifference") {
       MESSAGE("steps ", steps, ": double ", d, " (bound ", forward_difference_error_bound(kUnit, steps, plain, false),
               "), float ", f, " (bound ", forward_difference_error_bound(kUnit, steps, plain, true), "), float re-anchored/64 ", fa);
       CHECK(d <= forward_difference_error_bound(kUnit, steps, plain, false));
-      CHECK(f <= forward_difference_error_bound(kUnit, steps, plain, true) + 0x1.0p-24 * 2.0);
-      CHECK(fa <= forward_difference_error_bound(kUnit, steps, anchored, true) + 0x1.0p-24 * 2.0);
+      CHECK(f <= forward_difference_error_bound(kUnit, steps, plain, true));
+      CHECK(fa <= forward_difference_error_bound(kUnit, steps, anchored, true));
     }
   }
 }

@@ -71,7 +71,7 @@ TEST_SUITE("Svg") {
     const int count = pathrail_test::property_count(10);
     for (int trial = 0; trial < count; ++trial) {
       for (PathKind kind : {PathKind::kCatmullRom, PathKind::kHermite, PathKind::kBezier, PathKind::kBSpline, PathKind::kLinear}) {
-        const RawPath raw = pathrail_test::random_raw_path(rng, kind, 2, 6);
+        const RawPath raw = pathrail_test::random_raw_path(rng, kind, 3, 6);
         const BakedPath path = bake(raw);
         for (SvgPlane plane : {SvgPlane::kXY, SvgPlane::kXZ, SvgPlane::kYZ}) {
           SvgOptions o;

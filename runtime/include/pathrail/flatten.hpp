@@ -45,9 +45,12 @@ struct Polyline {
   bool rules_met = true;
 };
 
-/// A bound on the distance between the cubic and its chord p0-p3, both ways (the smaller of the
-/// convex-hull bound, inner control points to the chord segment, and 3/4 of the largest deviation
-/// of p1, p2 from the chord's thirds). 0 for a straight segment with evenly spaced points.
+/// A bound on the distance between the cubic and its chord p0-p3, both ways (world units): the
+/// smaller of the convex-hull bound (inner control points to the chord segment) and the largest
+/// size of p(u) - chord(u), a cubic Bézier with control points 0, e1, e2, 0 where e1, e2 are p1, p2
+/// minus the chord's thirds (only their parts across the chord when p1, p2 project inside it),
+/// bounded by max 3 u (1-u) ((1-u)|e1| + u|e2|), at most 3/4 max|e|. 0 for a straight segment with
+/// its inner points on the chord.
 double flatness(const BezierSegment& segment) noexcept;
 
 /// Appends the adaptive polyline of one segment to `out`, without its first point (so segments can

@@ -9,9 +9,11 @@
 // drift after K steps since the last (direct) anchor is at most eps * (7 K + 32) * S per
 // coordinate, S = |c1| + |c2| + |c3| (worst coordinate) and eps the unit roundoff of the scalar type
 // (2^-53 double, 2^-24 float); the constants are the worst-case sums rounded up. It grows linearly
-// in K, not cubically, because the increments shrink with the step. Measured (tests/drawing, unit
-// size segments, see the README): double stays near 1e-12 even at 10^6 steps; float reaches ~1e-2
-// at 10^6 steps, and re-anchoring every 64 steps keeps it near 1e-6. Float work is done relative to the
+// in K, not cubically, because the increments shrink with the step. The bound also covers the
+// rounding of direct evaluation and of the final p0 + offset (8 * 2^-53 * M, plus 2^-24 * M for
+// float output, M the largest control-point coordinate). Measured on a unit-size segment
+// (tests/drawing, README): double drifts 8e-14 at 10^3 steps and 2e-11 at 10^6; float 3e-5 at 10^3
+// and 4e-2 at 10^6; float re-anchored every 64 steps stays below 2e-6 at any length. Float work is done relative to the
 // segment's first point, and the result is rounded to float once, at the end, so precision holds
 // far from the world origin.
 #pragma once
@@ -49,10 +51,10 @@ void forward_difference(const BezierSegment& segment, std::size_t steps, const F
                         glm::vec3* out) noexcept;
 
 /// The documented worst-case drift (max over coordinates and steps of |forward - direct|, world
-/// units) of forward differencing with `steps` steps and the given re-anchoring, in double
-/// (`single_precision` false) or float arithmetic (excluding float's final rounding of the absolute
-/// position): eps * (7 K + 32) * S, with K = min(steps, reanchor_every or steps), S the largest
-/// over coordinates of |c1| + |c2| + |c3| (power basis from p0) and eps the unit roundoff.
+/// units) between forward differencing with `steps` steps and the given re-anchoring, in double
+/// (`single_precision` false) or float arithmetic, and direct evaluation in double: eps * (7 K + 32) * S + 8 * 2^-53 * M (+ 2^-24 * M in float), with K = min(steps,
+/// reanchor_every or steps), S the largest over coordinates of |c1| + |c2| + |c3| (power basis
+/// from p0), M the largest |coordinate| of the control points and eps the unit roundoff.
 double forward_difference_error_bound(const BezierSegment& segment, std::size_t steps,
                                       const ForwardDifferenceOptions& options, bool single_precision) noexcept;
 

@@ -1,0 +1,1 @@
+pathrail_add_test(test_batch test_batch.cpp)
