@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <memory>
 
 #include "pathrail/path_builder.hpp"
 
@@ -72,23 +74,26 @@ Fixture make(const std::string& name, bool smooth, std::vector<glm::dvec3> point
 
 }  // namespace
 
-const std::vector<Fixture>& fixtures() {
-  static const std::vector<Fixture> all = [] {
-    std::vector<Fixture> v;
-    v.push_back(make("walk-uniform", true, walk_points(), 0.0));
-    v.push_back(make("walk-centripetal", true, walk_points(), 0.5));
-    v.push_back(make("cube-uniform", false, cube_points(), 0.0));
-    v.push_back(make("cube-centripetal", false, cube_points(), 0.5));
-    return v;
-  }();
-  return all;
+const Fixture& fixture(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Fixture>> built;
+  std::unique_ptr<Fixture>& slot = built[name];
+  if (!slot) {
+    if (name == "walk-uniform") slot = std::make_unique<Fixture>(make(name, true, walk_points(), 0.0));
+    else if (name == "walk-centripetal") slot = std::make_unique<Fixture>(make(name, true, walk_points(), 0.5));
+    else if (name == "cube-uniform") slot = std::make_unique<Fixture>(make(name, false, cube_points(), 0.0));
+    else if (name == "cube-centripetal") slot = std::make_unique<Fixture>(make(name, false, cube_points(), 0.5));
+    else {
+      std::fprintf(stderr, "no fixture %s\n", name.c_str());
+      std::abort();
+    }
+  }
+  return *slot;
 }
 
-const Fixture& fixture(const std::string& name) {
-  for (const Fixture& f : fixtures())
-    if (f.name == name) return f;
-  std::fprintf(stderr, "no fixture %s\n", name.c_str());
-  std::abort();
+const std::vector<std::reference_wrapper<const Fixture>>& fixtures() {
+  static const std::vector<std::reference_wrapper<const Fixture>> all = {
+      fixture("walk-uniform"), fixture("walk-centripetal"), fixture("cube-uniform"), fixture("cube-centripetal")};
+  return all;
 }
 
 }  // namespace pathrail_bench

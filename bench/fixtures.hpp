@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,9 @@ struct Fixture {
   pathrail::BakedPath path;         // built with default options (tolerance 1e-6)
 };
 
-/// The four fixtures: walk-uniform, walk-centripetal, cube-uniform, cube-centripetal.
-const std::vector<Fixture>& fixtures();
+/// The four fixtures: walk-uniform, walk-centripetal, cube-uniform, cube-centripetal (each built on
+/// first use).
+const std::vector<std::reference_wrapper<const Fixture>>& fixtures();
 const Fixture& fixture(const std::string& name);
 
 /// The points with the phantom ends Catmull-Rom uses (2 p0 - p1 and 2 pn - pn-1), so segment i is

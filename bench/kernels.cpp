@@ -1,6 +1,7 @@
 // Compiled twice (see kernels.hpp); PATHRAIL_BENCH_NS names the copy.
 #include "kernels.hpp"
 
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/spline.hpp>
 
 #ifndef PATHRAIL_BENCH_NS

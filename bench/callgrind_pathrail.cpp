@@ -1,0 +1,118 @@
+// Instruction counts of the sample paths, for `valgrind --tool=callgrind --collect-atstart=no`.
+// Built with -O3 -mavx2 -mfma against a copy of the runtime built the same way. Each kernel runs
+// once untimed (warm-up: lazy binding, first-touch), then `runs` times between two
+// CALLGRIND_TOGGLE_COLLECT markers, then CALLGRIND_DUMP_STATS_AT("<kernel>/<fixture> items=<n>"),
+// where n is the samples (or built segments) of all runs together. bench_callgrind turns the dumps
+// into instructions per item. Outside valgrind the markers do nothing and it just runs.
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fixtures.hpp"
+#include "kernels.hpp"
+#include "pathrail/batch_eval.hpp"
+#include "pathrail/path_builder.hpp"
+
+using namespace pathrail;
+using namespace pathrail_bench;
+
+namespace {
+
+constexpr std::size_t kSamples = 100000;
+constexpr std::size_t kExactSamples = 10000;
+std::vector<glm::dvec3> g_ring(kRing);
+
+template <typename F>
+void measure(const std::string& name, std::size_t items_per_run, int runs, F&& kernel, bool warm_up = true) {
+  if (warm_up) kernel();
+  CALLGRIND_TOGGLE_COLLECT;
+  for (int r = 0; r < runs; ++r) kernel();
+  CALLGRIND_TOGGLE_COLLECT;
+  const std::string label = name + " items=" + std::to_string(items_per_run * static_cast<std::size_t>(runs));
+  CALLGRIND_DUMP_STATS_AT(label.c_str());
+  std::printf("%s\n", label.c_str());
+}
+
+__attribute__((noinline)) void raw_seq(const BakedPath& path) {
+  const std::size_t segments = path.segment_count();
+  const double scale = static_cast<double>(segments) / static_cast<double>(kSamples);
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    const double t = static_cast<double>(k) * scale;
+    const std::size_t i = std::min(static_cast<std::size_t>(t), segments - 1);
+    g_ring[k & (kRing - 1)] = path.position({i, t - static_cast<double>(i)});
+  }
+}
+
+__attribute__((noinline)) void raw_rand(const BakedPath& path, const std::vector<double>& params) {
+  const std::size_t segments = path.segment_count();
+  for (std::size_t k = 0; k < kSamples; ++k) {
+    const double t = params[k];
+    const std::size_t i = std::min(static_cast<std::size_t>(t), segments - 1);
+    g_ring[k & (kRing - 1)] = path.position({i, t - static_cast<double>(i)});
+  }
+}
+
+__attribute__((noinline)) void uniform_seq(const BakedPath& path) {
+  DistanceCursor cursor;
+  const double step = path.length() / static_cast<double>(kSamples);
+  for (std::size_t k = 0; k < kSamples; ++k)
+    g_ring[k & (kRing - 1)] = path.position(path.locate_distance(static_cast<double>(k) * step, &cursor));
+}
+
+__attribute__((noinline)) void uniform_rand(const BakedPath& path, const std::vector<double>& distances) {
+  for (std::size_t k = 0; k < kSamples; ++k) g_ring[k & (kRing - 1)] = path.position(path.locate_distance(distances[k]));
+}
+
+__attribute__((noinline)) void uniform_exact(const BakedPath& path) {
+  const double step = path.length() / static_cast<double>(kExactSamples);
+  for (std::size_t k = 0; k < kExactSamples; ++k)
+    g_ring[k & (kRing - 1)] = path.position(path.locate_distance_exact(static_cast<double>(k) * step));
+}
+
+}  // namespace
+
+int main() {
+  // Raw kernels (float, -ffp-contract=fast object): per-call glm, per-call Horner, batch.
+  {
+    const Fixture& f = fixture("walk-uniform");
+    std::vector<glm::vec3> ext;
+    for (const glm::dvec3& p : extended_points(f.points)) ext.push_back(glm::vec3(p));
+    const PowerBasisPath<float> power(f.path);
+    std::vector<float> u(100);
+    for (std::size_t j = 0; j < u.size(); ++j) u[j] = static_cast<float>(j) / 100.0f;
+    std::vector<glm::vec3> ring(kRing);
+    std::vector<float> soa(3 * kBatchSlots * kBatchSlotSize);
+    const std::size_t n = f.path.segment_count() * u.size();
+    measure("glm-float-fma/" + f.name, n, 1, [&] { contract_fast::glm_seq(ext.data(), f.path.segment_count(), n, ring.data()); });
+    measure("horner-float-fma/" + f.name, n, 1, [&] { contract_fast::horner_seq(power, n, ring.data()); });
+    measure("batch-soa-float-fma/" + f.name, n, 1,
+            [&] { contract_fast::batch_soa(power, u.data(), u.size(), soa.data()); });
+  }
+  // Smooth rails and the stress set (cube-centripetal is left out to keep the run short).
+  for (const char* name : {"walk-uniform", "walk-centripetal", "cube-uniform"}) {
+    const Fixture& f = fixture(name);
+    SplitMix64 rng{kSeed + 17};
+    std::vector<double> distances, params;
+    for (std::size_t k = 0; k < kSamples; ++k) {
+      distances.push_back(rng.uniform(0.0, f.path.length()));
+      params.push_back(rng.uniform(0.0, static_cast<double>(f.path.segment_count())));
+    }
+    const BakedPath& path = f.path;
+    measure("raw-seq/" + f.name, kSamples, 1, [&] { raw_seq(path); });
+    measure("raw-rand/" + f.name, kSamples, 1, [&] { raw_rand(path, params); });
+    measure("uniform-seq/" + f.name, kSamples, 1, [&] { uniform_seq(path); });
+    measure("uniform-rand/" + f.name, kSamples, 1, [&] { uniform_rand(path, distances); });
+    measure("exact/" + f.name, kExactSamples, 1, [&] { uniform_exact(path); });
+    // No warm-up: building the fixture already ran every instruction of the build once.
+    measure(
+        "build/" + f.name, path.segment_count(), 1,
+        [&] {
+          Result<BakedPath> built = build_path(f.raw);
+          if (!built.ok()) std::printf("build failed\n");
+        },
+        false);
+  }
+  return 0;
+}
