@@ -11,6 +11,7 @@ add_library(pathrail_runtime
   src/baked_path.cpp
   src/continuity.cpp
   src/baked_rail.cpp
+  src/rail_batch.cpp
   src/frames.cpp
   src/transform.cpp
   src/curves_1d.cpp

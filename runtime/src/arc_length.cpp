@@ -11,8 +11,8 @@ namespace {
 
 double norm(const glm::dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 
-// Relative accuracy of each sub-interval's length; far below any speed tolerance, so cumulative
-// distances are exact for practical purposes.
+// Accuracy of each sub-interval's length relative to its segment's; far below any speed
+// tolerance, so cumulative distances are exact for practical purposes.
 constexpr double kLengthTolerance = 1e-13;
 // Check points (in sigma) where the build measures the speed error of an interpolant.
 constexpr double kChecks[] = {0.0625, 0.1875, 0.3125, 0.4375, 0.5625, 0.6875, 0.8125, 0.9375};
@@ -43,21 +43,65 @@ Fit quintic_fit(double m0, double m1, double k0, double k1) {
   return {{m0, 0.5 * k0, 10.0 * a - 4.0 * b + 0.5 * c, -15.0 * a + 7.0 * b - c, 6.0 * a - 3.0 * b + 0.5 * c}};
 }
 
+// The hodograph of a cubic Bézier in power form, p'(u) = a + u (b + u c) and p''(u) = b + 2 u c:
+// a speed is then a handful of multiply-adds instead of a full de Casteljau evaluation.
+struct Hodograph {
+  glm::dvec3 a, b, c;
+  explicit Hodograph(const BezierSegment& s) {
+    const glm::dvec3 q0 = s.p[1] - s.p[0], q1 = s.p[2] - s.p[1], q2 = s.p[3] - s.p[2];
+    a = 3.0 * q0;
+    b = 6.0 * (q1 - q0);
+    c = 3.0 * (q0 - 2.0 * q1 + q2);
+  }
+  double speed(double u) const { return norm(a + u * (b + u * c)); }
+  void speed_and_slope(double u, double* v, double* dv) const {
+    const glm::dvec3 d1 = a + u * (b + u * c);
+    const glm::dvec3 d2 = b + (2.0 * u) * c;
+    *v = norm(d1);
+    *dv = *v > 0.0 ? (d1.x * d2.x + d1.y * d2.y + d1.z * d2.z) / *v : 0.0;
+  }
+};
+
+// 10-point Gauss-Legendre nodes and weights on [-1, 1] (positive half; symmetric).
+constexpr double kGaussNodes[5] = {0.1488743389816312108848260, 0.4333953941292471907992659,
+                                   0.6794095682990244062343274, 0.8650633666889845107320967,
+                                   0.9739065285171717200779640};
+constexpr double kGaussWeights[5] = {0.2955242247147528701738930, 0.2692667193099963550912269,
+                                     0.2190863625159820439955349, 0.1494513491505805931457763,
+                                     0.0666713443086881375935688};
+
+double gauss_length(const Hodograph& h, double a, double b) {
+  const double half = 0.5 * (b - a), center = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const double offset = half * kGaussNodes[i];
+    sum += kGaussWeights[i] * (h.speed(center - offset) + h.speed(center + offset));
+  }
+  return half * sum;
+}
+
+// Adaptive Gauss-Legendre to an absolute tolerance (depth-capped, so it always ends).
+double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth) {
+  const double mid = 0.5 * (a + b);
+  const double left = gauss_length(h, a, mid), right = gauss_length(h, mid, b);
+  if (depth >= 30 || std::fabs(left + right - whole) <= tolerance) return left + right;
+  return adaptive_length(h, a, mid, left, tolerance, depth + 1) + adaptive_length(h, mid, b, right, tolerance, depth + 1);
+}
+
 struct Builder {
-  const BezierSegment& seg;
+  Hodograph hodograph;
   double tolerance;
+  double length_tolerance;  // absolute, for sub-interval lengths
   int max_depth;
   std::vector<double>& starts;
   std::vector<double>& lengths;  // per emitted sub-interval
   std::vector<double>& u0s;
   std::vector<Fit>& fits;
   double max_error = 0.0;
+  double emitted_length = 0.0;  // sum of the emitted sub-intervals: the segment's length
 
-  // Speed and its derivative d|p'|/du at u.
-  void speed(double u, double* v, double* dv) const {
-    const SegmentDerivatives d = evaluate_derivatives(seg, u);
-    *v = norm(d.d1);
-    *dv = *v > 0.0 ? (d.d1.x * d.d2.x + d.d1.y * d.d2.y + d.d1.z * d.d2.z) / *v : 0.0;
+  double length(double ua, double ub) const {
+    return adaptive_length(hodograph, ua, ub, gauss_length(hodograph, ua, ub), length_tolerance, 0);
   }
 
   // Largest |speed error| of `fit` over the check points; infinity if it turns back.
@@ -66,47 +110,85 @@ struct Builder {
     for (double sigma : kChecks) {
       const double slope = h_slope(fit, sigma);
       if (!(slope >= 0.0)) return INFINITY;
-      const double u = ua + du * h_value(fit, sigma);
-      double v, dv;
-      speed(u, &v, &dv);
-      worst = std::max(worst, std::fabs(v * slope * du / ds - 1.0));
+      worst = std::max(worst, std::fabs(hodograph.speed(ua + du * h_value(fit, sigma)) * slope * du / ds - 1.0));
     }
     return worst;
   }
 
-  void build(double ua, double ub, double s_start, double length, int depth) {
+  // The better of the quintic and the monotone cubic on [ua, ub]; sets *error and *order.
+  Fit fit(double ua, double ub, double length, double* error, int* order) const {
     const double du = ub - ua;
     double va, dva, vb, dvb;
-    speed(ua, &va, &dva);
-    speed(ub, &vb, &dvb);
+    hodograph.speed_and_slope(ua, &va, &dva);
+    hodograph.speed_and_slope(ub, &vb, &dvb);
     const double m0 = length / (du * va), m1 = length / (du * vb);
-    Fit best = cubic_fit(m0, m1);
-    double error = error_of(best, ua, du, length);
     const double ratio = va / vb;
     if (va > 0.0 && vb > 0.0 && ratio >= 1.0 / 3.0 && ratio <= 3.0) {
       const double k0 = -(length * length / du) * dva / (va * va * va);
       const double k1 = -(length * length / du) * dvb / (vb * vb * vb);
       const Fit quintic = quintic_fit(m0, m1, k0, k1);
-      const double quintic_error = error_of(quintic, ua, du, length);
-      if (quintic_error < error) {
-        best = quintic;
-        error = quintic_error;
+      *error = error_of(quintic, ua, du, length);
+      *order = 6;
+      // Good enough: skip the cubic (it is only a fallback where the quintic could turn back).
+      if (*error <= 0.5 * tolerance) return quintic;
+      const Fit cubic = cubic_fit(m0, m1);
+      const double cubic_error = error_of(cubic, ua, du, length);
+      if (cubic_error < *error) {
+        *error = cubic_error;
+        *order = 4;
+        return cubic;
       }
+      return quintic;
     }
-    // Half the tolerance at the check points leaves room for the error between them.
+    const Fit cubic = cubic_fit(m0, m1);
+    *error = error_of(cubic, ua, du, length);
+    *order = 4;
+    return cubic;
+  }
+
+  void emit(double ua, double length, const Fit& f, double error) {
+    starts.push_back(0.0);  // filled in by the table once the segment's start is known
+    lengths.push_back(length);
+    u0s.push_back(ua);
+    fits.push_back(f);
+    max_error = std::max(max_error, error);
+    emitted_length += length;
+  }
+
+  // Bisects until the fit meets half the tolerance at the check points (room for the error between
+  // them) or the depth cap is reached.
+  void build(double ua, double ub, double length, int depth) {
+    double error;
+    int order;
+    const Fit f = fit(ua, ub, length, &error, &order);
     if (error <= 0.5 * tolerance || depth >= max_depth) {
-      starts.push_back(s_start);
-      lengths.push_back(length);
-      u0s.push_back(ua);
-      fits.push_back(best);
-      max_error = std::max(max_error, error);
+      emit(ua, length, f, error);
       return;
     }
     const double um = 0.5 * (ua + ub);
-    const double left = detail::segment_arc_length(seg, kLengthTolerance, ua, um);
-    const double right = detail::segment_arc_length(seg, kLengthTolerance, um, ub);
-    build(ua, um, s_start, left, depth + 1);
-    build(um, ub, s_start + left, right, depth + 1);
+    build(ua, um, this->length(ua, um), depth + 1);
+    build(um, ub, this->length(um, ub), depth + 1);
+  }
+
+  // The whole segment: a fit's error shrinks like h^order, so one estimate on the whole segment
+  // gives the number of equal pieces that should pass; pieces that still fail are bisected.
+  void build_segment(double segment_length) {
+    double error;
+    int order;
+    const Fit f = fit(0.0, 1.0, segment_length, &error, &order);
+    if (error <= 0.5 * tolerance) {
+      emit(0.0, segment_length, f, error);
+      return;
+    }
+    double pieces = std::isfinite(error) ? std::ceil(1.15 * std::pow(error / (0.5 * tolerance), 1.0 / order)) : 4.0;
+    pieces = std::clamp(pieces, 2.0, 64.0);
+    const int n = static_cast<int>(pieces);
+    int depth = 0;
+    while ((1 << depth) < n) ++depth;
+    for (int i = 0; i < n; ++i) {
+      const double ua = static_cast<double>(i) / n, ub = i + 1 == n ? 1.0 : static_cast<double>(i + 1) / n;
+      build(ua, ub, length(ua, ub), depth);
+    }
   }
 };
 
@@ -122,16 +204,28 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
   double cumulative = 0.0;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const std::size_t before = starts_.size();
-    const double length = detail::segment_arc_length(segments[i], kLengthTolerance);
-    if (!(length > 0.0)) {
+    const Hodograph hodograph(segments[i]);
+    const double estimate = gauss_length(hodograph, 0.0, 1.0);
+    const glm::dvec3 chord = segments[i].p[3] - segments[i].p[0];
+    // The chord is a lower bound of the length that a near-cusp cannot hide from the estimate.
+    const double scale = std::max(estimate, norm(chord));
+    if (!(scale > 0.0)) {
       // A segment that does not move: one empty sub-interval, so lookups land on u = 0.
       starts_.push_back(cumulative);
       lengths.push_back(0.0);
       u0s.push_back(0.0);
       fits.push_back({{0.0, 0.0, 0.0, 0.0, 0.0}});
     } else {
-      Builder b{segments[i], options.tolerance, max_depth, starts_, lengths, u0s, fits};
-      b.build(0.0, 1.0, cumulative, length, 0);
+      Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, starts_, lengths, u0s, fits};
+      // The segment's length is integrated on its own, so it does not depend on the tolerance; the
+      // sub-intervals' own lengths agree with it to about 1e-13.
+      const double length = adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0);
+      b.build_segment(length);
+      double s = cumulative;
+      for (std::size_t k = before; k < starts_.size(); ++k) {
+        starts_[k] = s;
+        s += lengths[k];
+      }
       max_speed_error_ = std::max(max_speed_error_, b.max_error);
       cumulative += length;
     }

@@ -128,7 +128,8 @@ class RailBuilderAccess {
       if (qdot(q[i - 1], q[i]) < 0.0) q[i] = -q[i];  // neighbours in one hemisphere
     if (o.interpolation != RotationInterpolation::kCubic) return;
     // Shoemake's squad inner points s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4);
-    // the ends of an open path use s = q (zero end slope), a closed path wraps.
+    // the ends of an open path use s = q (so the end segments start and finish with the slerp's
+    // rate towards their neighbour), a closed path wraps. C1 in u, i.e. in the global parameter.
     const std::size_t n = q.size();
     std::vector<glm::dquat>& s = rail->squad_inner_;
     s.resize(n);
@@ -170,19 +171,28 @@ double BakedRail::wrap_time(double time, double* direction) const noexcept {
   return 0.0;
 }
 
-BakedRail::Placement BakedRail::place(double time, RailCursor* cursor) const noexcept {
-  double direction = 1.0;
-  const double tau = wrap_time(time, &direction);
-  // Moving only inside the motion's span (a clamped rail before its start or after its end holds).
+BakedRail::Motion BakedRail::motion(double time) const noexcept {
+  Motion m;
+  m.tau = wrap_time(time, &m.direction);
+  // Moving only inside the motion's span (a clamped rail before its start or after its end holds),
+  // and only at a finite time.
   const double local = time - start_;
-  const bool moving = duration_ > 0.0 && (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+  m.moving = duration_ > 0.0 && std::isfinite(local) &&
+             (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+  return m;
+}
+
+BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
+  const double tau = m.tau;
   Placement p;
   const double L = path_.length();
   double rate = 0.0;
   switch (timing_mode_) {
     case TimingMode::kKeys: {
       p.at = path_.locate_time(path_.start_time() + tau);
-      p.distance = path_.distance_of(p.at);
+      // A closed path locates its end time at its start; the distance there is L (the end), as
+      // the other timings give.
+      p.distance = path_.closed() && duration_ > 0.0 && tau >= duration_ ? L : path_.distance_of(p.at);
       p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
       return p;
     }
@@ -202,7 +212,7 @@ BakedRail::Placement BakedRail::place(double time, RailCursor* cursor) const noe
       break;
   }
   p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
-  p.speed = moving ? rate * direction : 0.0;
+  p.speed = m.moving ? rate * m.direction : 0.0;
   return p;
 }
 
@@ -259,8 +269,58 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3& position
   return q;
 }
 
-RailSample BakedRail::sample_once(double time, RailCursor* cursor, const glm::dvec3* target) const noexcept {
-  const Placement p = place(time, cursor);
+glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::dvec3* target,
+                                       const BakedRail* target_rail) const noexcept {
+  // The rotation at motion time m.tau + dtau, with the target (if it moves) at time + dt.
+  auto rotation = [&](double dtau, double dt) {
+    Motion shifted = m;
+    shifted.tau = m.tau + dtau;
+    const Placement p = place(shifted, nullptr);
+    const glm::dvec3 position = path_.position(p.at);
+    if (target_rail) {
+      const glm::dvec3 moving_target = target_rail->position_at(time + dt);
+      return orientation(p, position, &moving_target);
+    }
+    return orientation(p, position, target);
+  };
+  // Rotation vector of b a^-1 (world axis times angle).
+  auto rotation_vector = [](const glm::dquat& b, const glm::dquat& a) {
+    glm::dquat d = normalized(b * glm::conjugate(a));
+    if (d.w < 0.0) d = -d;
+    const glm::dquat l = quat_log(d);  // half the rotation angle times the axis
+    return glm::dvec3(l.x, l.y, l.z) * 2.0;
+  };
+  double h = 1e-4 * std::max(1.0, duration_);
+  if (!m.moving) {
+    // The rail holds still; only a target rail's motion can turn it. Central difference in time.
+    if (!target_rail) return glm::dvec3(0.0);
+    return rotation_vector(rotation(0.0, h), rotation(0.0, -h)) / (2.0 * h);
+  }
+  // d rotation / d time = d rotation / d tau * direction. A central difference over tau +- h where
+  // it fits in [0, T]; at the ends (a wrap seam, a clamp end, ping-pong's turning points) a
+  // second-order one-sided difference from the side the sample is on, so a wrap never mixes the
+  // frames on either side of a jump.
+  h = std::min(h, 0.25 * duration_);
+  const double d = m.direction;
+  if (m.tau - h >= 0.0 && m.tau + h <= duration_) {
+    return rotation_vector(rotation(h, h * d), rotation(-h, -h * d)) / (2.0 * h * d);
+  }
+  const double side = m.tau - h < 0.0 ? 1.0 : -1.0;  // forward from the start, backward from the end
+  const glm::dquat r0 = rotation(0.0, 0.0);
+  const glm::dvec3 v1 = rotation_vector(rotation(side * h, side * h * d), r0);
+  const glm::dvec3 v2 = rotation_vector(rotation(2.0 * side * h, 2.0 * side * h * d), r0);
+  return (4.0 * v1 - v2) / (2.0 * side * h * d);
+}
+
+RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
+                                  const BakedRail* target_rail) const noexcept {
+  const Motion m = motion(time);
+  const Placement p = place(m, cursor);
+  glm::dvec3 rail_target(0.0);
+  if (target_rail) {
+    rail_target = target_rail->position_at(time);
+    target = &rail_target;
+  }
   RailSample s;
   s.time = time;
   s.distance = p.distance;
@@ -271,33 +331,19 @@ RailSample BakedRail::sample_once(double time, RailCursor* cursor, const glm::dv
   s.znear = camera_.znear;
   s.zfar = camera_.zfar;
   if (timing_mode_ == TimingMode::kKeys) {
-    double direction = 1.0;
-    const double tau = wrap_time(time, &direction);
-    const double local = time - start_;
-    const bool moving = duration_ > 0.0 && (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
-    if (moving) s.velocity = path_.evaluate_time(path_.start_time() + tau).d1 * direction;
+    if (m.moving) s.velocity = path_.evaluate_time(path_.start_time() + m.tau).d1 * m.direction;
   } else {
     s.velocity = path_.unit_tangent(p.at) * p.speed;
   }
+  if (std::isfinite(time)) s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
   return s;
 }
 
 RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
-  RailSample s = sample_once(time, cursor, target_position);
-  // Angular velocity by a central difference of the orientation over +-h (second order).
-  const double h = 1e-4 * std::max(1.0, duration_);
-  if (std::isfinite(time)) {
-    const glm::dquat a = sample_once(time - h, nullptr, target_position).transform.rotation;
-    const glm::dquat b = sample_once(time + h, nullptr, target_position).transform.rotation;
-    glm::dquat d = b * glm::conjugate(a);
-    if (d.w < 0.0) d = -d;
-    const glm::dquat l = quat_log(normalized(d));  // half the rotation angle times the axis
-    s.angular_velocity = glm::dvec3(l.x, l.y, l.z) * (2.0 / (2.0 * h));
-  }
-  return s;
+  return sample_impl(time, cursor, target_position, nullptr);
 }
 
-glm::dvec3 BakedRail::position_at(double time) const noexcept { return path_.position(place(time, nullptr).at); }
+glm::dvec3 BakedRail::position_at(double time) const noexcept { return path_.position(place(motion(time), nullptr).at); }
 
 Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options) {
   return RailBuilderAccess::build(rail, path, options);
@@ -313,8 +359,7 @@ RailSample RailSet::sample(std::size_t index, double time, RailCursor* cursor) c
   PATHRAIL_ASSERT(index < rails_.size(), "rail index out of range");
   const BakedRail& rail = rails_[index];
   if (rail.target_rail_index() >= 0) {
-    const glm::dvec3 target = rails_[static_cast<std::size_t>(rail.target_rail_index())].position_at(time);
-    return rail.sample(time, cursor, &target);
+    return rail.sample_impl(time, cursor, nullptr, &rails_[static_cast<std::size_t>(rail.target_rail_index())]);
   }
   return rail.sample(time, cursor);
 }

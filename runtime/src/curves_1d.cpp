@@ -17,6 +17,11 @@ double css_derivative(double a, double b, double t) {
   return 3.0 * a * v * v + 6.0 * (b - a) * v * t + 3.0 * (1.0 - b) * t * t;
 }
 
+double css_second_derivative(double a, double b, double t) {
+  const double v = 1.0 - t;
+  return -6.0 * a * v + 6.0 * (b - a) * (v - t) + 6.0 * (1.0 - b) * t;
+}
+
 // The curve parameter whose x is `x` (x1, x2 in [0, 1] make x(t) monotone).
 double css_solve(double x1, double x2, double x) {
   double lo = 0.0, hi = 1.0, t = x;
@@ -65,7 +70,13 @@ double ease_slope(const Ease& ease, double x) noexcept {
       const double t = css_solve(b[0], b[2], x);
       const double dx = css_derivative(b[0], b[2], t);
       const double dy = css_derivative(b[1], b[3], t);
-      return dx > 0.0 ? dy / dx : (dy == 0.0 ? 0.0 : INFINITY);
+      if (dx > 0.0) return dy / dx;
+      if (dy != 0.0) return INFINITY;
+      // Both derivatives vanish (at an end with x1 = y1 = 0 or x2 = y2 = 1, as CSS's named eases
+      // have): the slope is the limit, the ratio of the second derivatives (l'Hopital).
+      const double ddx = css_second_derivative(b[0], b[2], t);
+      const double ddy = css_second_derivative(b[1], b[3], t);
+      return ddx != 0.0 ? ddy / ddx : 0.0;
     }
   }
   return 1.0;
@@ -165,7 +176,7 @@ T KeyCurve<T>::value(double x) const noexcept {
   const std::size_t n = x_.size();
   if (n == 0) return T(0.0);
   if (n == 1) return y_[0];
-  if (std::isnan(x)) x = x_.front();
+  if (!std::isfinite(x)) x = x_.front();  // NaN, and infinities (which cannot be wrapped)
   std::size_t i, j;
   double x0, x1;
   if (period_ > 0.0) {

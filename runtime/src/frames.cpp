@@ -21,20 +21,32 @@ glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) 
   return v * c + cross(k, v) * s + k * (dot(k, v) * (1.0 - c));
 }
 
-// One double-reflection step: the frame (x0, t0, r0) carried to (x1, t1).
+// The normal r0 (perpendicular to unit t0) turned by the minimal rotation taking t0 to unit t1
+// (about t0 x t1), as two reflections: in the plane normal to t0 (t0 -> -t0, r0 unchanged), then in
+// the plane normal to t0 + t1 (-t0 -> t1). Where t1 = -t0 the axis is undefined and r0 is kept.
+glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const glm::dvec3& t1) {
+  const glm::dvec3 r_l = r0 - 2.0 * dot(t0, r0) * t0;
+  const glm::dvec3 v2 = t1 + t0;
+  const double c2 = dot(v2, v2);
+  return c2 > 1e-24 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
+}
+
+// One double-reflection step: the frame (x0, t0, r0) carried to (x1, t1). When the two points
+// coincide (a segment boundary, a corner of a polyline, a part that does not move), or are so close
+// that the chord's direction is rounding noise (|x1 - x0| below 1e-10 of `scale`, the path's size),
+// the chord gives no direction to reflect in: the frame turns by the minimal rotation from t0 to t1
+// instead (a single reflection there would mirror the normal's component in the plane of the turn).
 glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
-                             const glm::dvec3& t1) {
+                             const glm::dvec3& t1, double scale) {
   const glm::dvec3 v1 = x1 - x0;
   const double c1 = dot(v1, v1);
-  glm::dvec3 r_l = r0, t_l = t0;
-  if (c1 > 0.0) {
-    r_l = r0 - (2.0 / c1) * dot(v1, r0) * v1;
-    t_l = t0 - (2.0 / c1) * dot(v1, t0) * v1;
-  }
+  const double floor = 1e-20 * std::max({dot(x0, x0), dot(x1, x1), scale * scale});
+  if (!(c1 > floor)) return minimal_rotation(r0, t0, t1);
+  const glm::dvec3 r_l = r0 - (2.0 / c1) * dot(v1, r0) * v1;
+  const glm::dvec3 t_l = t0 - (2.0 / c1) * dot(v1, t0) * v1;
   const glm::dvec3 v2 = t1 - t_l;
   const double c2 = dot(v2, v2);
-  glm::dvec3 r1 = c2 > 0.0 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
-  return r1;
+  return c2 > 0.0 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
 }
 
 }  // namespace
@@ -71,10 +83,14 @@ RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const 
       s.tangent = path.unit_tangent(at);
       s.distance = path.distance_of(at);
       if (!seeded) {
-        normal = perpendicular_up(s.tangent, up_, glm::dvec3(0, 0, 1));
+        normal = perpendicular_up(s.tangent, up_, glm::dvec3(0, 0, 1));  // +Z where up is along the tangent
         seeded = true;
       } else {
-        normal = double_reflection(previous.position, previous.tangent, previous.normal, s.position, s.tangent);
+        // A segment's first sample is the previous segment's last point: turn by the minimal
+        // rotation between their tangents (none where the path is G1 there).
+        normal = k == 0 ? minimal_rotation(previous.normal, previous.tangent, s.tangent)
+                        : double_reflection(previous.position, previous.tangent, previous.normal, s.position,
+                                            s.tangent, length_);
         normal = perpendicular_up(s.tangent, normal, previous.normal);  // re-orthonormalize
       }
       s.normal = normal;
@@ -83,10 +99,13 @@ RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const 
     }
   }
   if (path.closed()) {
-    // The frame carried round the loop comes back turned by some angle about the start tangent;
-    // spread the opposite turn along the loop by distance.
+    // The frame carried round the loop (and across the seam's corner, if it has one) comes back
+    // turned by some angle about the start tangent; spread the opposite turn along the loop by
+    // distance.
     const Sample& first = samples_.front();
-    const glm::dvec3 end_normal = perpendicular_up(first.tangent, samples_.back().normal, first.normal);
+    const Sample& last = samples_.back();
+    const glm::dvec3 end_normal =
+        perpendicular_up(first.tangent, minimal_rotation(last.normal, last.tangent, first.tangent), first.normal);
     twist_ = std::atan2(dot(cross(end_normal, first.normal), first.tangent), dot(end_normal, first.normal));
   }
 }
@@ -100,10 +119,15 @@ glm::dvec3 RotationMinimizingFrames::normal_at(const BakedPath& path, SegmentLoc
   const glm::dvec3 tangent = path.unit_tangent(at);
   glm::dvec3 normal = s.normal;
   if (static_cast<double>(k) != scaled) {
-    normal = double_reflection(s.position, s.tangent, s.normal, path.position(at), tangent);
+    normal = double_reflection(s.position, s.tangent, s.normal, path.position(at), tangent, length_);
   }
   normal = perpendicular_up(tangent, normal, s.normal);
-  if (twist_ != 0.0 && length_ > 0.0) normal = rotate_about(normal, tangent, twist_ * (distance / length_));
+  if (twist_ != 0.0 && length_ > 0.0) {
+    // The start of the loop takes none of the twist, whatever distance came with it (a closed path
+    // locates distance L at the start again, where the frame must equal the frame at 0).
+    const double fraction = at.segment == 0 && at.u <= 0.0 ? 0.0 : std::clamp(distance / length_, 0.0, 1.0);
+    normal = rotate_about(normal, tangent, twist_ * fraction);
+  }
   return normal;
 }
 

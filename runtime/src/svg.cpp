@@ -241,7 +241,10 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
   }
 
   const double view_x = box.min_x - margin;
-  const double view_w = (box.max_x - box.min_x) + 2.0 * margin;
+  double view_w = (box.max_x - box.min_x) + 2.0 * margin;
+  // Wide enough for the legend's longest line (about 0.6 em per character, after a 4 em swatch).
+  for (const auto& entry : legend)
+    view_w = std::max(view_w, 2.0 * margin + font * (4.0 + 0.6 * static_cast<double>(entry.second.size())));
   const double view_top = -(box.max_y + margin);  // flipped
   const double draw_h = (box.max_y - box.min_y) + 2.0 * margin;
   const double legend_h = legend.empty() ? 0.0 : line_height * static_cast<double>(legend.size()) + font;

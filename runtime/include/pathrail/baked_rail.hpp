@@ -59,7 +59,12 @@ class BakedRail {
   double wrap_time(double time, double* direction = nullptr) const noexcept;
 
   /// Samples at `time`. `target_position` is where a look-at rail with a target_rail looks (pass
-  /// the target rail's position at the same time; RailSet::sample does). Never allocates.
+  /// the target rail's position at the same time); the angular velocity then treats that point as
+  /// still. RailSet::sample follows the target rail instead, its motion included. Never allocates.
+  /// Velocities are zero outside the motion of a clamp rail and at a NaN or infinite time. The
+  /// angular velocity is a central difference of the rotation over +-1e-4 max(1, T) of motion time,
+  /// one-sided (second order) where that would cross a wrap seam or an end (from the side the
+  /// sample is on: a loop at the start, ping-pong at T arriving).
   RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr) const noexcept;
 
   /// Position only (what a target rail provides to the rail that looks at it).
@@ -67,14 +72,22 @@ class BakedRail {
 
  private:
   friend class RailBuilderAccess;
+  friend class RailSet;
+  struct Motion {
+    double tau = 0.0;        // motion time in [0, T] (wrap_time)
+    double direction = 1.0;  // +1, or -1 on ping-pong's way back
+    bool moving = false;     // inside the motion (not held by clamp) at a finite time
+  };
   struct Placement {
     SegmentLocation at;
     double distance = 0.0;
-    double speed = 0.0;  // d distance / d time (keys timing: path speed), signed by direction
+    double speed = 0.0;  // d distance / d time (0 in keys timing), signed by direction
   };
-  Placement place(double time, RailCursor* cursor) const noexcept;
+  Motion motion(double time) const noexcept;
+  Placement place(const Motion& m, RailCursor* cursor) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3& position, const glm::dvec3* target) const noexcept;
-  RailSample sample_once(double time, RailCursor* cursor, const glm::dvec3* target) const noexcept;
+  glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
+  RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
 
   std::string name_;
   BakedPath path_;

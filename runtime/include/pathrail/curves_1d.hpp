@@ -14,7 +14,9 @@ namespace pathrail {
 /// CSS cubic-bezier(x1, y1, x2, y2): solved for the curve parameter by Newton with a bisection
 /// safeguard to 1e-14, then y of it.
 double ease_value(const Ease& ease, double x) noexcept;
-/// d ease / dx at x (for velocities).
+/// d ease / dx at x (for velocities), x clamped to [0, 1]; at an end where the cubic-bezier's
+/// derivatives both vanish, their limit (so ease-in's slope at 1 is not 0); infinite where the
+/// curve is vertical.
 double ease_slope(const Ease& ease, double x) noexcept;
 
 /// Fritsch-Carlson monotone cubic through (x, y) keys with x strictly increasing: never overshoots,
@@ -35,7 +37,7 @@ class MonotoneCubic {
 /// Cubic Hermite through (x, value) keys with three-point (Bessel) slopes at interior keys and zero
 /// slope at the first and last keys; with `period` > 0 (a closed path's length) the keys repeat
 /// every period and the slopes are periodic too. C1. Outside the keys (open) it holds the end
-/// values; one key gives a constant. Works on any value type with + and scalar * (double, dvec3).
+/// values; one key gives a constant; NaN or infinite x gives the first key's value. Works on any value type with + and scalar * (double, dvec3).
 template <typename T>
 class KeyCurve {
  public:

@@ -16,18 +16,21 @@ namespace pathrail {
 
 /// Rotation-minimizing frames baked at `samples_per_segment` points per segment. Between baked
 /// points, one more double-reflection step from the nearest baked point below gives the frame, so
-/// it stays orthonormal and continuous. On a closed path the twist left at the seam is spread along
-/// the loop in proportion to distance, so the loop closes exactly.
+/// it stays orthonormal and continuous. Where the tangent jumps at a point (a polyline's corner, a
+/// join that is only C0), the frame turns by the minimal rotation between the two tangents. On a
+/// closed path the twist left at the seam is spread along the loop in proportion to distance, so
+/// the loop closes exactly.
 class RotationMinimizingFrames {
  public:
   RotationMinimizingFrames() = default;
   /// `up` is the world up hint; the first normal is `up` made perpendicular to the first tangent
-  /// (or, where they are parallel, the world axis least aligned with the tangent). A path that
-  /// never moves gets no frames (normal_at returns `up` normalized).
+  /// (or, where they are parallel, +Z made so, and failing that the world axis least aligned with
+  /// the tangent). A path that never moves gets no frames (normal_at returns `up` normalized).
   RotationMinimizingFrames(const BakedPath& path, const glm::dvec3& up, int samples_per_segment = 16);
 
   /// Unit normal ("local up") at a location of the path, whose distance from the start is
-  /// `distance`; perpendicular to path.unit_tangent(at).
+  /// `distance` (it sets the share of a closed path's twist; the start location {0, 0} takes none,
+  /// even when a closed path located distance L there); perpendicular to path.unit_tangent(at).
   glm::dvec3 normal_at(const BakedPath& path, SegmentLocation at, double distance) const noexcept;
   /// The twist (radians) spread along a closed loop; 0 on an open path.
   double closing_twist() const noexcept { return twist_; }

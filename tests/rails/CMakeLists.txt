@@ -1,0 +1,4 @@
+# Rail sampling (issue 4): orientation modes, channels and timing, sampling contracts.
+find_package(Threads REQUIRED)
+pathrail_add_test(test_rails test_rail_orientation.cpp test_rail_channels.cpp test_rail_contracts.cpp
+                  LIBS Threads::Threads)
