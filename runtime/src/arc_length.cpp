@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "detail/arc_length_quadrature.hpp"
 
 namespace pathrail {
 
@@ -322,19 +321,24 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
 
 void ArcLengthTable::locate_exact(double distance, const std::vector<BezierSegment>& segments, std::size_t* segment,
                                   double* u) const noexcept {
-  locate(distance, segment, u);
-  if (starts_.empty() || !(distance > 0.0) || distance >= total_) return;
+  if (starts_.empty() || !(distance > 0.0) || distance >= total_) {
+    locate(distance, segment, u);
+    return;
+  }
   const double scaled = distance * bucket_scale_;
   const std::size_t b = scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1;
   const std::size_t index = find(distance, buckets_[b]);
+  evaluate(index, distance, segment, u);
   const Subinterval& e = entries_[index];
   if (e.inv_length == 0.0) return;
-  const BezierSegment& s = segments[e.segment];
+  const Hodograph h(segments[e.segment]);
   const bool last_of_segment = index + 1 == entries_.size() || entries_[index + 1].segment != e.segment;
   const double upper = last_of_segment ? 1.0 : entries_[index + 1].u0;
-  // One Newton step on f(u) = length(u0, u) - (distance - start), kept inside [u0, upper].
-  const double f = detail::gauss_legendre_length(s, e.u0, *u) - (distance - starts_[index]);
-  const double v = norm(evaluate_derivatives(s, *u).d1);
+  // One Newton step on f(u) = length(u0, u) - (distance - start), kept inside [u0, upper]. The
+  // span is one short sub-interval where the speed is smooth, so 10-point Gauss-Legendre is exact
+  // to rounding there.
+  const double f = gauss_length(h, e.u0, *u) - (distance - starts_[index]);
+  const double v = h.speed(*u);
   if (v > 0.0) *u = std::clamp(*u - f / v, e.u0, upper);
 }
 
