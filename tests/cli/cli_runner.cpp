@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -37,8 +38,10 @@ std::string write_temp_file(const std::string& name, const std::string& text) {
 CliResult run_cli(const std::string& args) {
   static int counter = 0;
   const std::string dir = output_dir();
-  const std::string out = dir + "/stdout" + std::to_string(counter) + ".txt";
-  const std::string err = dir + "/stderr" + std::to_string(counter) + ".txt";
+  // The process id keeps test cases that ctest runs in parallel from sharing capture files.
+  const std::string id = std::to_string(getpid()) + "_" + std::to_string(counter);
+  const std::string out = dir + "/stdout" + id + ".txt";
+  const std::string err = dir + "/stderr" + id + ".txt";
   ++counter;
   const std::string command = std::string("'") + PATHRAIL_CLI + "' " + args + " > '" + out + "' 2> '" + err + "' < /dev/null";
   const int status = std::system(command.c_str());

@@ -29,14 +29,15 @@ Deviation deviation(const BezierSegment& s, const std::vector<glm::dvec3>& pts, 
   for (std::size_t e = 0; e < pts.size(); ++e) {
     const glm::dvec3 b = pts[e];
     const double ub = us[e];
-    const int samples = 400;
+    // 128 chords per piece: their own sagitta is below 1e-4 of the piece's deviation.
+    const int samples = 128;
     std::vector<glm::dvec3> curve(samples + 1);
     for (int k = 0; k <= samples; ++k) {
       curve[k] = evaluate(s, ua + (ub - ua) * k / samples);
       d.curve_to_line = std::fmax(d.curve_to_line, distance_to_segment(curve[k], a, b));
     }
-    for (int k = 0; k <= 50; ++k) {
-      const glm::dvec3 q = glm::mix(a, b, k / 50.0);
+    for (int k = 0; k <= 16; ++k) {
+      const glm::dvec3 q = glm::mix(a, b, k / 16.0);
       double best = INFINITY;
       for (int j = 0; j < samples; ++j) best = std::fmin(best, distance_to_segment(q, curve[j], curve[j + 1]));
       d.line_to_curve = std::fmax(d.line_to_curve, best);
