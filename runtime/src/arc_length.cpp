@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/arc_length_quadrature.hpp"
+
 
 namespace pathrail {
 
 namespace {
+
+using detail::adaptive_length;
+using detail::gauss_length;
+using detail::Hodograph;
 
 double norm(const glm::dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
 
@@ -40,51 +46,6 @@ Fit quintic_fit(double m0, double m1, double k0, double k1) {
   const double b = m1 - m0 - k0;
   const double c = k1 - k0;
   return {{m0, 0.5 * k0, 10.0 * a - 4.0 * b + 0.5 * c, -15.0 * a + 7.0 * b - c, 6.0 * a - 3.0 * b + 0.5 * c}};
-}
-
-// The hodograph of a cubic Bézier in power form, p'(u) = a + u (b + u c) and p''(u) = b + 2 u c:
-// a speed is then a handful of multiply-adds instead of a full de Casteljau evaluation.
-struct Hodograph {
-  glm::dvec3 a, b, c;
-  explicit Hodograph(const BezierSegment& s) {
-    const glm::dvec3 q0 = s.p[1] - s.p[0], q1 = s.p[2] - s.p[1], q2 = s.p[3] - s.p[2];
-    a = 3.0 * q0;
-    b = 6.0 * (q1 - q0);
-    c = 3.0 * (q0 - 2.0 * q1 + q2);
-  }
-  double speed(double u) const { return norm(a + u * (b + u * c)); }
-  void speed_and_slope(double u, double* v, double* dv) const {
-    const glm::dvec3 d1 = a + u * (b + u * c);
-    const glm::dvec3 d2 = b + (2.0 * u) * c;
-    *v = norm(d1);
-    *dv = *v > 0.0 ? (d1.x * d2.x + d1.y * d2.y + d1.z * d2.z) / *v : 0.0;
-  }
-};
-
-// 10-point Gauss-Legendre nodes and weights on [-1, 1] (positive half; symmetric).
-constexpr double kGaussNodes[5] = {0.1488743389816312108848260, 0.4333953941292471907992659,
-                                   0.6794095682990244062343274, 0.8650633666889845107320967,
-                                   0.9739065285171717200779640};
-constexpr double kGaussWeights[5] = {0.2955242247147528701738930, 0.2692667193099963550912269,
-                                     0.2190863625159820439955349, 0.1494513491505805931457763,
-                                     0.0666713443086881375935688};
-
-double gauss_length(const Hodograph& h, double a, double b) {
-  const double half = 0.5 * (b - a), center = 0.5 * (a + b);
-  double sum = 0.0;
-  for (int i = 0; i < 5; ++i) {
-    const double offset = half * kGaussNodes[i];
-    sum += kGaussWeights[i] * (h.speed(center - offset) + h.speed(center + offset));
-  }
-  return half * sum;
-}
-
-// Adaptive Gauss-Legendre to an absolute tolerance (depth-capped, so it always ends).
-double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth) {
-  const double mid = 0.5 * (a + b);
-  const double left = gauss_length(h, a, mid), right = gauss_length(h, mid, b);
-  if (depth >= 30 || std::fabs(left + right - whole) <= tolerance) return left + right;
-  return adaptive_length(h, a, mid, left, tolerance, depth + 1) + adaptive_length(h, mid, b, right, tolerance, depth + 1);
 }
 
 struct Builder {

@@ -4,7 +4,7 @@ set(_drawing_sources test_forward_difference.cpp test_flatten.cpp test_subdivisi
 set(_drawing_cli OFF)
 if(TARGET pathrail AND TARGET pathrail_json)
   set(_drawing_cli ON)
-  list(APPEND _drawing_sources test_drawing_cli.cpp drawing_cli_runner.cpp)
+  list(APPEND _drawing_sources test_drawing_cli.cpp ../cli/cli_runner.cpp)
 endif()
 pathrail_add_test(test_drawing ${_drawing_sources})
 target_include_directories(test_drawing PRIVATE ../cli)

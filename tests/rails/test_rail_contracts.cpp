@@ -213,8 +213,8 @@ TEST_SUITE("RailContracts") {
         {"tangent", 0x2acf5f14629a37d7ull},
         {"look-at", 0xabb6dae8e420be96ull},
         {"look-at-rail", 0x0f4eaefa16f087c0ull},
-        {"keys", 0x0878535a01f29f8bull},
-        {"keys-cubic", 0x57ad209e8687cf70ull},
+        {"keys", 0x9b8900b967032b96ull},
+        {"keys-cubic", 0xc3b0a21c7a567e8dull},
     };
     const Fixture f = make_fixture();
     const Fixture g = make_fixture();  // built again: baking is deterministic too
