@@ -14,7 +14,8 @@ add_executable(pathrail
   cmd_subdivide.cpp
   drawing_support.cpp
   svg_export.cpp
+  cmd_gltf.cpp
 )
-target_link_libraries(pathrail PRIVATE pathrail::json nlohmann_json::nlohmann_json)
+target_link_libraries(pathrail PRIVATE pathrail::json pathrail::gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(pathrail PRIVATE PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data")
 pathrail_set_warnings(pathrail)

@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "svg_export.hpp"
+#include "cmd_gltf.hpp"
 #include "pathrail/bezier_export.hpp"
 #include "pathrail/path_builder.hpp"
 
@@ -23,7 +24,7 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 }  // namespace
 
 int run_convert(const Argv& argv) {
-  std::vector<std::string> value_flags = {"--to", "-o"};
+  std::vector<std::string> value_flags = {"--to", "-o", "--fps"};
   value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
   const Args args(argv, value_flags, {});
   if (args.positional().size() != 1) usage_error("expected one FILE");
@@ -38,9 +39,11 @@ int run_convert(const Argv& argv) {
     return kExitOk;
   }
   if (*to == "svg") return convert_to_svg(args, filename);
+  if (*to == "gltf") return convert_to_gltf(args, filename);
+  if (args.has("--fps")) usage_error("--fps goes with --to gltf");
   for (const std::string& flag : svg_value_flags())
     if (args.has(flag)) usage_error(flag + " goes with --to svg");
-  usage_error("--to " + *to + ": unknown target (this build converts to: bezier, svg)");
+  usage_error("--to " + *to + ": unknown target (this build converts to: bezier, svg, gltf)");
 }
 
 }  // namespace pathrail::cli

@@ -9,6 +9,7 @@
 #include "pathrail/baked_rail.hpp"
 #include "pathrail/bezier_export.hpp"
 #include "sample_table.hpp"
+#include "cmd_gltf.hpp"
 #include "pathrail/continuity.hpp"
 #include "pathrail/path_builder.hpp"
 
@@ -79,6 +80,12 @@ int run_demo(const Argv& argv) {
                 csv_file.c_str(), rail.name().c_str(), format_number(rail.duration()).c_str(),
                 rail.has_camera() ? ", yfov" : "");
   }
+  // The rails as a glTF 2.0 asset (camera nodes, one animation), for any glTF viewer.
+  const std::string gltf_file = out + "/camera_rail.glb";
+  write_rails_gltf(set.value(), gltf_file);
+  std::printf("wrote %s (every rail as a glTF camera node and animation: CUBICSPLINE translation, LINEAR rotation, "
+              "yfov via KHR_animation_pointer)\n",
+              gltf_file.c_str());
   return kExitOk;
 }
 

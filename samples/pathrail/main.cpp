@@ -22,6 +22,12 @@ const std::vector<Verb>& verbs() {
        "pathrail convert FILE --to bezier [-o OUT]\n"
        "  bezier: writes the same rail file with every path as exact cubic Bezier control points\n"
        "          (step paths stay step), the same times, and the rails kept.\n"
+       "pathrail convert FILE --to gltf [-o OUT.glb|OUT.gltf] [--fps 60]\n"
+       "  gltf:   every rail as a glTF 2.0 node (a perspective camera node when it has a camera) in\n"
+       "          one animation: CUBICSPLINE translation (exact Bezier tangents on keys timing, else\n"
+       "          keys every 1/fps s with exact velocity), LINEAR rotation every 1/fps s, yfov via\n"
+       "          KHR_animation_pointer. .glb or .gltf (embedded buffer) by OUT's extension; without\n"
+       "          -o the .gltf text goes to stdout.\n"
        "pathrail convert FILE --to svg [-o OUT.svg] [--plane xy|xz|yz] [--layers LIST] [--path NAME]\n"
        "                 [--tolerance T] [--width PX]\n"
        "  svg:    a picture (SVG 1.1): every path as exact cubic Bezier commands, plus layers:\n"
@@ -80,7 +86,14 @@ const std::vector<Verb>& verbs() {
        "  --start defaults to when the rail's motion begins (timing start; for keys timing the\n"
        "  path's first time plus start).\n"
        "  columns: frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz [,yfov with a camera]\n"
-       "           [,vx,vy,vz,wx,wy,wz with --velocity: world units/s and rad/s]\n",
+       "           [,vx,vy,vz,wx,wy,wz with --velocity: world units/s and rad/s]\n"
+       "pathrail sample FILE.glb|FILE.gltf [--animation NAME|INDEX] [--fps 60] [--start S]\n"
+       "                [--frames N | --duration S] [--format csv|json] [-o OUT]\n"
+       "  One row per frame and animated node (ascending node index), sampled per the glTF spec;\n"
+       "  --start defaults to 0, the duration to the animation's last key time; --animation may be\n"
+       "  left out when the file has one animation.\n"
+       "  columns: frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz (rest values where not animated)\n"
+       "           [,weights: the node's morph weights, with --format json]\n",
        run_sample},
       {"compare", "compare two golden-frame files (CSV or JSON from sample)",
        "pathrail compare A B [--tol T]\n"
@@ -90,7 +103,7 @@ const std::vector<Verb>& verbs() {
       {"demo", "run the main job on the shipped example",
        "pathrail demo [--out DIR] [--input FILE]\n"
        "  Builds the shipped camera rail, writes its Bezier form and inspection report into DIR\n"
-       "  (default ./pathrail-demo) and prints where they are.\n",
+       "  (default ./pathrail-demo) and prints where they are; also the rails as DIR/camera_rail.glb.\n",
        run_demo},
   };
   return table;

@@ -1,0 +1,238 @@
+// pathrail::gltf: glTF 2.0 animation import and export (DESIGN.md §1 importers, §3 conventions).
+//
+// Import reads a .gltf (embedded or external buffers) or .glb with Debian's tinygltf 2.7.0 behind a
+// hardened front end: the file is read here with a size cap, tinygltf gets memory and file-system
+// callbacks that refuse anything outside the asset's folder, images are never decoded, every
+// KHR_animation_pointer channel is taken out of the JSON before tinygltf parses it (and read here
+// with nlohmann-json), and everything tinygltf does not check (index ranges, accessor extents,
+// component types, counts per interpolation, times, duplicate targets, matrices on animated
+// nodes) is validated before anything is returned. Import is all-or-nothing; errors name the glTF
+// object ("animations[0].samplers[2].input: times not increasing at key 4"); no exception escapes.
+//
+// Sampling follows the glTF 2.0 specification (3.11 and Appendix C) exactly: STEP, LINEAR (slerp on
+// the short arc for rotations), CUBICSPLINE (tangents times the key interval; rotations normalized);
+// clamped before the first and after the last key; an exact key time returns that key's value.
+//
+// Export writes rails (a RailSet) as a glTF 2.0 file that the Khronos validator accepts: one node per
+// rail (a perspective camera node when the rail has a camera), one animation holding every rail.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "pathrail/baked_rail.hpp"
+#include "pathrail/raw_path.hpp"
+#include "pathrail/raw_rail.hpp"
+#include "pathrail/status.hpp"
+#include "pathrail/transform.hpp"
+
+namespace pathrail {
+
+/// What an animation channel drives.
+enum class GltfTargetPath {
+  kTranslation,  ///< Node translation, VEC3.
+  kRotation,     ///< Node rotation, unit quaternion stored x, y, z, w.
+  kScale,        ///< Node scale, VEC3.
+  kWeights,      ///< Node morph-target weights, one scalar per target.
+  kCameraProperty,  ///< A camera property through KHR_animation_pointer (`/cameras/N/...`).
+};
+
+/// glTF sampler interpolation (animation.sampler.interpolation).
+enum class GltfInterpolation { kStep, kLinear, kCubicSpline };
+
+/// Camera properties a KHR_animation_pointer channel can drive (all float scalars).
+enum class GltfCameraProperty { kYfov, kAspectRatio, kPerspectiveZnear, kPerspectiveZfar, kXmag, kYmag, kOrthoZnear, kOrthoZfar };
+
+/// "translation", "rotation", "scale", "weights", "pointer".
+const char* gltf_target_path_name(GltfTargetPath path) noexcept;
+/// "STEP", "LINEAR", "CUBICSPLINE".
+const char* gltf_interpolation_name(GltfInterpolation interpolation) noexcept;
+
+/// One sampler, decoded: times in seconds (the file's float32 values, exactly), and values as
+/// doubles decoded per the spec (normalized integers: max(c / 127, -1), c / 255, max(c / 32767, -1),
+/// c / 65535). `values` holds `components` numbers per element, elements in file order: one per
+/// key for STEP and LINEAR, three per key (in-tangent, value, out-tangent) for CUBICSPLINE.
+struct GltfSampler {
+  GltfInterpolation interpolation = GltfInterpolation::kLinear;
+  std::vector<double> times;
+  std::vector<double> values;
+  /// Numbers per element: 3 (translation, scale), 4 (rotation x, y, z, w), the morph-target count
+  /// (weights), 1 (camera property).
+  std::size_t components = 0;
+  /// Index of the input and output accessors in the file (for messages).
+  int input_accessor = -1, output_accessor = -1;
+
+  /// Number of keys (times.size()).
+  std::size_t key_count() const noexcept { return times.size(); }
+  /// Pointer to key k's value (`components` numbers); k < key_count().
+  const double* value(std::size_t k) const noexcept;
+};
+
+/// One channel: a sampler driving a node's path, or a camera property.
+struct GltfChannel {
+  std::size_t sampler = 0;  ///< Index into GltfAnimation::samplers (checked in range).
+  GltfTargetPath path = GltfTargetPath::kTranslation;
+  int node = -1;    ///< Target node (TRS and weights paths); -1 for camera properties.
+  int camera = -1;  ///< Target camera (kCameraProperty); -1 otherwise.
+  GltfCameraProperty property = GltfCameraProperty::kYfov;  ///< kCameraProperty only.
+  /// The KHR_animation_pointer JSON pointer, when the channel came from one (node pointers such as
+  /// "/nodes/3/rotation" are turned into plain node channels and keep their pointer here).
+  std::string pointer;
+  /// Index of the channel in the file's `channels` array (for messages).
+  std::size_t file_index = 0;
+};
+
+struct GltfAnimation {
+  std::string name;
+  std::vector<GltfSampler> samplers;
+  std::vector<GltfChannel> channels;
+  /// The animation's one clock: the largest input time of its samplers, seconds (>= 0).
+  double duration = 0.0;
+};
+
+/// A camera (3.10). Absent optional fields are 0: aspect_ratio 0 = the viewport's, zfar 0 (on a
+/// perspective camera) = infinite projection.
+struct GltfCamera {
+  std::string name;
+  bool perspective = true;       ///< false: orthographic.
+  double yfov = 0.0;             ///< Radians, > 0 (perspective).
+  double aspect_ratio = 0.0;     ///< > 0, or 0 when absent (perspective).
+  double xmag = 0.0, ymag = 0.0; ///< Half width and height, non-zero (orthographic).
+  double znear = 0.0;            ///< > 0 (perspective), >= 0 (orthographic).
+  double zfar = 0.0;             ///< > znear, or 0 for infinite (perspective only).
+};
+
+/// A node's rest state (what unanimated channels hold) and what it refers to.
+struct GltfNode {
+  std::string name;
+  Transform rest;               ///< translation, rotation, scale (identity when absent).
+  bool has_matrix = false;      ///< The node has `matrix` instead of TRS (then it cannot be animated).
+  int camera = -1;              ///< Index into GltfDocument::cameras, or -1.
+  int mesh = -1;                ///< Index of its mesh in the file, or -1.
+  std::size_t morph_targets = 0;  ///< Morph targets of its mesh (0 when none).
+  std::vector<double> weights;  ///< Rest morph weights (node.weights, else mesh.weights, else 0s).
+  std::vector<int> children;
+};
+
+/// Everything the importer keeps: nodes, cameras and animations, validated.
+struct GltfDocument {
+  std::vector<GltfNode> nodes;
+  std::vector<GltfCamera> cameras;
+  std::vector<GltfAnimation> animations;
+  /// Non-fatal findings, each "location: message" (an extension accepted without support, a
+  /// KHR_animation_pointer channel on a property this library does not animate, ...).
+  std::vector<std::string> warnings;
+
+  /// Index of the animation with this name, or, if `name_or_index` is a decimal number, that index;
+  /// -1 when there is none.
+  int find_animation(std::string_view name_or_index) const noexcept;
+};
+
+/// Limits and policy of the loader. Every limit is inclusive and exceeding one is kLimitExceeded.
+struct GltfReadOptions {
+  std::size_t max_file_bytes = std::size_t{64} << 20;      ///< The .gltf/.glb itself (fstat'ed first).
+  std::size_t max_external_bytes = std::size_t{64} << 20;  ///< Each external buffer or image file.
+  bool allow_external_files = true;  ///< false: only data: URIs and the GLB chunk are used.
+  int max_json_depth = 64;           ///< Nesting of arrays and objects in the JSON.
+  std::size_t max_keys = 1000000;    ///< Keys of one sampler.
+};
+
+/// Parses glTF or GLB bytes already in memory (GLB when they start with "glTF"). `base_dir` is the
+/// folder external URIs resolve in (they may not leave it: `..`, absolute paths, symlinks out,
+/// non-regular and oversize files are refused); empty means external files are refused. Never
+/// throws; on failure nothing but the error is returned.
+Result<GltfDocument> read_gltf_memory(std::string_view bytes, const std::string& base_dir,
+                                      const GltfReadOptions& options = {});
+
+/// Reads a .gltf or .glb file (by content, not by extension). kIoError when it cannot be opened or
+/// is not a regular file, kLimitExceeded when larger than max_file_bytes; then as read_gltf_memory
+/// with the file's folder as base_dir.
+Result<GltfDocument> read_gltf_file(const std::string& filename, const GltfReadOptions& options = {});
+
+/// Samples one sampler at `time` (seconds) into `out` (sampler.components numbers), per the spec:
+/// clamped outside [first, last] key; an exact key time gives the key's value as stored; STEP holds
+/// the key; LINEAR interpolates (Appendix C.3), or for `rotation` uses the spec's slerp with the
+/// short-arc sign (C.4, plain lerp when the keys are within 1e-12 rad); CUBICSPLINE evaluates the
+/// Hermite form with tangents times t_d (C.5), normalized when `rotation`. NaN time gives key 0.
+/// Allocation-free; `out` must have room for sampler.components doubles.
+void sample_gltf_sampler(const GltfSampler& sampler, bool rotation, double time, double* out) noexcept;
+
+/// The state of one animated node at one time.
+struct GltfNodePose {
+  int node = -1;
+  Transform transform;          ///< Rest values for the channels the animation does not drive.
+  std::vector<double> weights;  ///< Morph weights (rest values when not animated).
+};
+
+/// The state of one camera at one time (rest values where not animated).
+struct GltfCameraPose {
+  int camera = -1;
+  GltfCamera values;
+};
+
+/// Everything an animation drives at `time` (seconds on the animation's clock; clamped by each
+/// sampler): one pose per animated node in ascending node index, then every animated camera.
+struct GltfAnimationPose {
+  std::vector<GltfNodePose> nodes;
+  std::vector<GltfCameraPose> cameras;
+};
+
+/// Samples animation `animation` (an index into doc.animations, asserted in range) at `time`.
+GltfAnimationPose sample_gltf_animation(const GltfDocument& doc, std::size_t animation, double time);
+
+/// An animated node turned into a rail: `path` from its translation keys (STEP -> step, LINEAR ->
+/// linear, CUBICSPLINE -> hermite with the file's in/out tangents, per second), with the keys'
+/// times; `rail` with `keys` timing on that path, clamp wrap, and, when the node's rotation is
+/// animated, orientation `keys` with one rotation per knot (slerp). A node with rotation keys but
+/// no translation channel gets a linear path standing at its rest translation at the rotation's
+/// times. Rotation keys at other times than the translation's are sampled per spec at the knots
+/// (a warning says so), as are STEP or CUBICSPLINE rotations. A camera node's rail has the camera's
+/// yfov/znear/zfar (a finite zfar: 1000 x znear when infinite). Scale and weights are not carried
+/// (a warning). Names: path "<node name or node N>", rail the same.
+struct GltfRail {
+  RawPath path;
+  RawRail rail;
+  std::vector<std::string> warnings;
+};
+
+/// Converts node `node` of animation `animation`. Errors: kOutOfRange for bad indices,
+/// kUnsupported when the animation drives neither its translation nor its rotation.
+Result<GltfRail> gltf_node_to_rail(const GltfDocument& doc, std::size_t animation, int node);
+
+/// Options of the exporter.
+struct GltfExportOptions {
+  /// Key rate (keys per second) for rails that do not follow their path's key times, and for
+  /// rotation, scale and yfov keys. > 0 and finite.
+  double fps = 60.0;
+  /// true: GLB container; false: .gltf JSON with the buffer embedded as a base64 data: URI.
+  bool binary = true;
+  /// Animation name written into the file.
+  std::string animation_name = "pathrail";
+};
+
+/// Exports every rail of `set` (with the given file names, one per rail, for node names) as a
+/// glTF 2.0 asset in memory. Per rail, a node (a perspective camera node with the rail's yfov,
+/// znear and a finite zfar when it has a camera) and, in one animation shared by all rails:
+///  - translation, CUBICSPLINE: when the rail uses `keys` timing, one key per knot with the Bézier
+///    form's tangents (out 3(P1 - P0) / dt, in 3(P3 - P2) / dt), which replays the rail exactly up
+///    to float32 rounding (a step path: STEP keys); otherwise keys every 1/fps s over the rail's
+///    motion (plus its end) with the rail's exact position and velocity;
+///  - rotation, LINEAR quaternions every 1/fps s (plus the end), kept in one hemisphere;
+///  - scale, LINEAR at the same times, only when some sample differs from (1, 1, 1);
+///  - yfov, LINEAR through KHR_animation_pointer, only when the yfov changes.
+/// Times are rail times (seconds) from the rail's start. Errors: kOutOfRange on a negative time or
+/// one that does not fit float32, kBadCount when two keys collapse to the same float32 time,
+/// kNotFinite on a non-finite value, kOutOfRange on an empty set or bad fps. Never throws.
+Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& options = {});
+
+/// Exports (as export_gltf) and writes `filename` atomically (write_file_atomic): GLB for ".glb",
+/// embedded .gltf for ".gltf" (case-insensitive); other extensions are kUnsupported. On any error
+/// the old file is untouched.
+Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExportOptions options = {});
+
+}  // namespace pathrail

@@ -1,0 +1,29 @@
+// The glTF side of the `pathrail` verbs: `convert --to gltf`, `sample FILE.glb|.gltf`, and the demo's
+// glTF output (DESIGN.md §7).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "cli_common.hpp"
+#include "pathrail/baked_rail.hpp"
+
+namespace pathrail::cli {
+
+/// True when `filename` ends in .glb or .gltf (case-insensitive).
+bool is_gltf_filename(const std::string& filename);
+
+/// `convert RAILS.json --to gltf [-o OUT.glb|OUT.gltf] [--fps F]`: every rail of the file as one
+/// glTF asset; without -o the embedded .gltf text goes to stdout. Bad input exits 1.
+int convert_to_gltf(const Args& args, const std::string& filename);
+
+/// `sample FILE.glb|.gltf [--animation NAME|INDEX] [--fps] [--start] [--frames|--duration]
+/// [--format csv|json] [-o OUT]`: one row per frame and animated node (ascending node index),
+/// columns frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz; json adds each node's morph `weights`.
+int sample_gltf(const Args& args, const std::string& filename, double fps, std::optional<double> start,
+                long long frames, std::optional<double> duration, const std::string& format);
+
+/// Writes every rail of `set` to `filename` (.glb or .gltf); bad input (exit 1) on failure.
+void write_rails_gltf(const RailSet& set, const std::string& filename);
+
+}  // namespace pathrail::cli

@@ -1,0 +1,12 @@
+find_package(nlohmann_json CONFIG REQUIRED)
+set(_gltf_sources test_gltf_import.cpp test_gltf_bad.cpp test_gltf_export.cpp)
+if(TARGET pathrail)
+  list(APPEND _gltf_sources test_gltf_cli.cpp ../cli/cli_runner.cpp)
+endif()
+pathrail_add_test(test_gltf ${_gltf_sources} LIBS pathrail::gltf pathrail::json nlohmann_json::nlohmann_json)
+target_compile_definitions(test_gltf PRIVATE PATHRAIL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+                                             PATHRAIL_NODE_MODULES="${PROJECT_SOURCE_DIR}/build/node/node_modules")
+if(TARGET pathrail)
+  target_compile_definitions(test_gltf PRIVATE PATHRAIL_CLI="$<TARGET_FILE:pathrail>")
+  add_dependencies(test_gltf pathrail)
+endif()

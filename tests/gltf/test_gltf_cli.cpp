@@ -1,0 +1,61 @@
+// The glTF side of the `pathrail` command: convert --to gltf, sample a glTF file, demo's glTF.
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "../cli/cli_runner.hpp"
+#include "pathrail/gltf.hpp"
+
+namespace {
+const std::string kSamples = std::string(PATHRAIL_SOURCE_DIR) + "/samples/data/";
+const std::string kGltf = std::string(PATHRAIL_TEST_DATA) + "/gltf/";
+}  // namespace
+
+// One test case (subcases inside): cli_runner names its capture files by a per-process counter, so
+// separate ctest processes in one output folder would race for them.
+TEST_CASE("the pathrail command on glTF") {
+SUBCASE("convert --to gltf writes a glb that samples back") {
+  const std::string out = std::string(PATHRAIL_TEST_OUTPUT) + "/cli_rail.glb";
+  const CliResult r = run_cli("convert '" + kSamples + "camera_rail.json' --to gltf -o '" + out + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(pathrail::read_gltf_file(out).ok());
+  const CliResult s = run_cli("sample '" + out + "' --animation 0 --frames 3");
+  INFO(s.err);
+  REQUIRE(s.exit_code == 0);
+  CHECK(s.out.rfind("frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz\n", 0) == 0);
+  CHECK(s.out.find("\n2,0.03333333333333333,1,") != std::string::npos);  // frame 2 of node 1
+  const CliResult text = run_cli("convert '" + kSamples + "camera_rail.json' --to gltf");
+  CHECK(text.exit_code == 0);
+  CHECK(text.out.find("\"KHR_animation_pointer\"") != std::string::npos);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf -o out.txt").exit_code == 2);
+}
+
+SUBCASE("sample on glTF files: animation choice, weights, errors") {
+  const std::string interp = kGltf + "InterpolationTest/glTF-Binary/InterpolationTest.glb";
+  CHECK(run_cli("sample '" + interp + "'").exit_code == 1);  // 9 animations: must choose
+  const CliResult byname = run_cli("sample '" + interp + "' --animation 'Linear Translation' --fps 1");
+  REQUIRE(byname.exit_code == 0);
+  CHECK(byname.out.find("\n0,0,10,") != std::string::npos);
+  const CliResult missing = run_cli("sample '" + interp + "' --animation 42");
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.err.find("animations: no animation") != std::string::npos);
+  const CliResult morph = run_cli("sample '" + kGltf + "SimpleMorph/glTF-Embedded/SimpleMorph.gltf' --format json --frames 2");
+  REQUIRE(morph.exit_code == 0);
+  CHECK(morph.out.find("\"weights\"]") != std::string::npos);
+  CHECK(morph.out.find("[0, 0]]") != std::string::npos);
+  const std::string bad = write_temp_file("bad.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"animations\": 3}");
+  const CliResult b = run_cli("sample '" + bad + "'");
+  CHECK(b.exit_code == 1);
+  CHECK(b.err.find("bad.gltf: animations: expected an array") != std::string::npos);
+}
+
+SUBCASE("demo also writes the rails as glTF") {
+  const std::string dir = std::string(PATHRAIL_TEST_OUTPUT) + "/demo-gltf";
+  const CliResult r = run_cli("demo --out '" + dir + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("camera_rail.glb") != std::string::npos);
+  CHECK(pathrail::read_gltf_file(dir + "/camera_rail.glb").ok());
+}
+}
