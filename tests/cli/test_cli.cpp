@@ -279,3 +279,17 @@ TEST_SUITE("Readme") {
     CHECK(readme.substr(at + begin.size(), end - at - begin.size()) == code);
   }
 }
+
+TEST_SUITE("Golden") {
+  TEST_CASE("the demo rails sample to their committed golden frames") {
+    for (const char* rail : {"camera", "crane_camera"}) {
+      CAPTURE(rail);
+      const std::string golden = std::string(PATHRAIL_SOURCE_DIR) + "/tests/data/golden/" + rail + ".csv";
+      const std::string now = std::string(PATHRAIL_TEST_OUTPUT) + "/golden_now_" + rail + ".csv";
+      REQUIRE(run_cli("sample " + kDemo + " --rail " + rail + " --fps 60 -o '" + now + "'").exit_code == 0);
+      const CliResult r = run_cli("compare '" + golden + "' '" + now + "' --tol 1e-9");
+      INFO(r.out);
+      CHECK(r.exit_code == 0);
+    }
+  }
+}
