@@ -293,3 +293,36 @@ TEST_SUITE("Golden") {
     }
   }
 }
+
+TEST_SUITE("PublicTestHelpers") {
+  TEST_CASE("CHECK_FRAMES_MATCH and compare_frame_tables agree with pathrail compare") {
+    const std::string golden = read_file(std::string(PATHRAIL_SOURCE_DIR) + "/tests/data/golden/camera.csv");
+    const CliResult now = run_cli("sample " + kDemo + " --rail camera --fps 60");
+    REQUIRE(now.exit_code == 0);
+    CHECK_FRAMES_MATCH(now.out, golden, 1e-9);
+    const CliResult json = run_cli("sample " + kDemo + " --rail camera --fps 60 --format json");
+    CHECK_FRAMES_MATCH(json.out, golden, 1e-9);
+    // A changed value is found at its frame and column.
+    std::string changed = golden;
+    const std::size_t row5 = [&] {
+      std::size_t p = 0;
+      for (int i = 0; i < 6; ++i) p = changed.find('\n', p) + 1;
+      return p;
+    }();
+    changed.insert(changed.find(',', changed.find(',', changed.find(',', changed.find(',', row5) + 1) + 1) + 1) + 1, "1");
+    const pathrail::testing::FrameTableDifference d = pathrail::testing::compare_frame_tables(changed, golden, 1e-6);
+    CHECK_FALSE(d.equal);
+    CHECK(d.frame == 5);
+    CHECK(d.column == "py");
+  }
+
+  TEST_CASE("CHECK_TRANSFORM_NEAR treats q and -q as the same rotation") {
+    pathrail::Transform a, b;
+    a.position = {1, 2, 3};
+    b.position = {1, 2, 3 + 1e-12};
+    a.rotation = glm::normalize(glm::dquat(0.5, 0.5, -0.5, 0.5));
+    b.rotation = -a.rotation;
+    CHECK_TRANSFORM_NEAR(a, b, 1e-9, 1e-12, 0.0);
+    CHECK(pathrail::testing::quaternion_difference(a.rotation, glm::dquat(1, 0, 0, 0)) > 0.1);
+  }
+}

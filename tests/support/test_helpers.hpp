@@ -70,13 +70,5 @@ inline std::string to_string(const glm::dvec3& v) {
     REQUIRE(pathrail_test::max_abs_diff(check_a_, check_b_) <= (tol));                      \
   } while (false)
 
-/// Checks two quaternions are the same rotation (q equals -q) within tol per component.
-#define CHECK_QUAT_NEAR(a, b, tol)                                                          \
-  do {                                                                                      \
-    const glm::dquat qa_ = (a), qb_ = (b);                                                  \
-    const double same_ = std::fmax(std::fmax(std::fabs(qa_.x - qb_.x), std::fabs(qa_.y - qb_.y)), \
-                                   std::fmax(std::fabs(qa_.z - qb_.z), std::fabs(qa_.w - qb_.w))); \
-    const double flip_ = std::fmax(std::fmax(std::fabs(qa_.x + qb_.x), std::fabs(qa_.y + qb_.y)), \
-                                   std::fmax(std::fabs(qa_.z + qb_.z), std::fabs(qa_.w + qb_.w))); \
-    CHECK(std::fmin(same_, flip_) <= (tol));                                                \
-  } while (false)
+// CHECK_QUAT_NEAR, CHECK_TRANSFORM_NEAR and CHECK_FRAMES_MATCH come from the public helpers.
+#include "pathrail/testing/doctest_checks.hpp"
