@@ -1,0 +1,2 @@
+# Rail tracking (issue 7): nearest point, PathTracker, markers crossed between frames.
+pathrail_add_test(test_tracking test_nearest_point.cpp test_tracker.cpp test_markers.cpp test_speed_profile.cpp)
