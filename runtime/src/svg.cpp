@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "pathrail/continuity.hpp"
 #include "pathrail/flatten.hpp"
@@ -107,6 +108,17 @@ const KnotClass kKnotClasses[] = {
     {"end", "#000000", "open end"},
 };
 
+const char* const kFrameForwardColour = "#b2182b";
+const char* const kFrameUpColour = "#2166ac";
+
+// What the rail layers draw, sampled up front (the extent and the legend need it).
+struct RailInfo {
+  std::string name;
+  std::vector<RailSample> frames;        // frames layer
+  std::vector<glm::dvec3> speed_points;  // speed layer: M + 1 positions
+  std::vector<double> speeds;            // speed layer: |velocity| at each piece's middle time
+};
+
 int knot_class(const JoinContinuity& j) {
   if (j.c >= 2) return 0;
   if (j.c == 1) return 1;
@@ -134,6 +146,11 @@ const char* svg_plane_name(SvgPlane plane) noexcept {
   return "xy";
 }
 
+int svg_auto_frame_count(double duration) noexcept {
+  if (!(duration > 0.0) || !std::isfinite(duration)) return 1;
+  return static_cast<int>(std::clamp(std::round(2.0 * std::min(duration, 1e6)) + 1.0, 3.0, 24.0));
+}
+
 bool parse_svg_plane(const std::string& name, SvgPlane* out) noexcept {
   for (SvgPlane p : {SvgPlane::kXY, SvgPlane::kXZ, SvgPlane::kYZ})
     if (name == svg_plane_name(p)) {
@@ -143,17 +160,59 @@ bool parse_svg_plane(const std::string& name, SvgPlane* out) noexcept {
   return false;
 }
 
-Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOptions& options) {
+Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOptions& options,
+                              const std::vector<SvgRail>& rails) {
   if (!(options.width_px > 0.0 && options.width_px <= 1e5))
     return Status(ErrorCode::kOutOfRange, "width_px", "the picture width must be in (0, 100000] pixels");
   if (options.curvature_pieces < 1 || options.curvature_pieces > 1024)
     return Status(ErrorCode::kOutOfRange, "curvature_pieces", "curvature pieces per segment must be in [1, 1024]");
   if (!std::isfinite(options.flatten_tolerance) || options.flatten_tolerance < 0.0)
     return Status(ErrorCode::kOutOfRange, "flatten_tolerance", "the flattening tolerance must be finite and >= 0");
+  if (options.frames_per_rail < 0 || options.frames_per_rail > 1024)
+    return Status(ErrorCode::kOutOfRange, "frames_per_rail", "frames per rail must be in [0, 1024]");
+  if (options.speed_pieces < 1 || options.speed_pieces > 100000)
+    return Status(ErrorCode::kOutOfRange, "speed_pieces", "speed pieces per rail must be in [1, 100000]");
+  if (!std::isfinite(options.frame_axis_length) || options.frame_axis_length < 0.0)
+    return Status(ErrorCode::kOutOfRange, "frame_axis_length", "the frame axis length must be finite and >= 0");
   for (std::size_t i = 0; i < paths.size(); ++i)
     if (!paths[i].path) return Status(ErrorCode::kMissingField, "paths/" + std::to_string(i), "no path to draw");
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    if (!rails[i].set) return Status(ErrorCode::kMissingField, "rails/" + std::to_string(i), "no rail set to draw");
+    if (rails[i].index >= rails[i].set->rails().size())
+      return Status(ErrorCode::kOutOfRange, "rails/" + std::to_string(i), "rail index past the end of its set");
+  }
   const SvgPlane plane = options.plane;
   const SvgLayers& layers = options.layers;
+
+  // Rail samples: frames at evenly spaced times, speed pieces between consecutive samples.
+  std::vector<RailInfo> rail_info(rails.size());
+  double min_speed = std::numeric_limits<double>::infinity(), max_speed = -min_speed;
+  for (std::size_t r = 0; r < rails.size(); ++r) {
+    const RailSet& set = *rails[r].set;
+    const std::size_t index = rails[r].index;
+    const BakedRail& rail = set.rails()[index];
+    RailInfo& ri = rail_info[r];
+    ri.name = rail.name();
+    const double start = rail.start_time(), duration = rail.duration();
+    if (layers.frames) {
+      const int n = options.frames_per_rail > 0 ? options.frames_per_rail : svg_auto_frame_count(duration);
+      for (int k = 0; k < n; ++k) {
+        const double t = n == 1 ? start : start + duration * k / (n - 1);
+        ri.frames.push_back(set.sample(index, t));
+      }
+    }
+    if (layers.speed) {
+      const int m = options.speed_pieces;
+      for (int k = 0; k <= m; ++k) ri.speed_points.push_back(set.sample(index, start + duration * k / m).transform.position);
+      for (int k = 0; k < m; ++k) {
+        const double v = glm::length(set.sample(index, start + duration * (k + 0.5) / m).velocity);
+        const double speed = std::isfinite(v) ? v : 0.0;
+        ri.speeds.push_back(speed);
+        min_speed = std::min(min_speed, speed);
+        max_speed = std::max(max_speed, speed);
+      }
+    }
+  }
 
   // Extent: every Bézier control point (the hull holds the curve) and control-polygon point.
   Bounds box;
@@ -166,6 +225,10 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     if (layers.control_polygon)
       for (const glm::dvec3& p : sp.control_polygon) box.add(project(p, plane));
   }
+  for (const RailInfo& ri : rail_info) {
+    for (const RailSample& f : ri.frames) box.add(project(f.transform.position, plane));
+    for (const glm::dvec3& p : ri.speed_points) box.add(project(p, plane));
+  }
   if (box.empty()) box.add({0.0, 0.0});
   double extent = std::max(box.max_x - box.min_x, box.max_y - box.min_y);
   if (!(extent > 0.0) || !std::isfinite(extent)) extent = 1.0;
@@ -175,6 +238,12 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
   const double font = 2.2 * unit;
   const double line_height = 1.5 * font;
   const double tolerance = options.flatten_tolerance > 0.0 ? options.flatten_tolerance : 1e-3 * extent;
+  const double axis_length = options.frame_axis_length > 0.0 ? options.frame_axis_length : 0.04 * extent;
+  bool any_frames = false, any_speed = false;
+  for (const RailInfo& ri : rail_info) {
+    any_frames = any_frames || !ri.frames.empty();
+    any_speed = any_speed || !ri.speeds.empty();
+  }
 
   // Analyses done up front so the legend can report them.
   struct PathInfo {
@@ -236,8 +305,20 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
                                            std::to_string(info[i].polyline.points.size() - (paths[i].path->closed() ? 1 : 0)) +
                                            " vertices"});
     if (layers.curvature)
-      legend.push_back({"", "curvature 0 .. " + label_num(max_curvature) +
-                                " per world unit, dark to bright (95th percentile; brighter is clamped)"});
+      legend.push_back({"url(#curvature-ramp)", "curvature 0 .. " + label_num(max_curvature) +
+                                                    " per world unit, dark to bright (95th percentile; brighter is clamped)"});
+    if (any_frames) {
+      std::string counts;
+      for (const RailInfo& ri : rail_info)
+        counts += (counts.empty() ? "" : ", ") + ("'" + ri.name + "' ") + std::to_string(ri.frames.size());
+      legend.push_back({kFrameForwardColour, "frames: local forward axis, length " + label_num(axis_length) +
+                                                 " (evenly over the duration: " + counts + ")"});
+      legend.push_back({kFrameUpColour, "frames: local up axis"});
+    }
+    if (any_speed)
+      legend.push_back({"url(#speed-ramp)", "rail speed |velocity| " + label_num(min_speed) + " .. " +
+                                                label_num(max_speed) + " world units/s, dark to bright (" +
+                                                std::to_string(options.speed_pieces) + " pieces per rail)"});
   }
 
   const double view_x = box.min_x - margin;
@@ -261,15 +342,39 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
          std::string(svg_plane_name(plane)) + " (first axis right, second up).</desc>");
   w.line("<rect x=\"" + num(view_x) + "\" y=\"" + num(view_top) + "\" width=\"" + num(view_w) + "\" height=\"" +
          num(view_h) + "\" fill=\"#ffffff\"/>");
-  if (layers.curvature) {
-    w.line("<defs><linearGradient id=\"curvature-ramp\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">");
-    for (int k = 0; k <= 4; ++k)
-      w.line("<stop offset=\"" + num(k / 4.0) + "\" stop-color=\"" + ramp(k / 4.0) + "\"/>");
-    w.line("</linearGradient></defs>");
+  if (layers.curvature || any_speed) {
+    w.line("<defs>");
+    for (int g = 0; g < 2; ++g) {
+      if (g == 0 ? !layers.curvature : !any_speed) continue;
+      w.line(std::string("<linearGradient id=\"") + (g == 0 ? "curvature-ramp" : "speed-ramp") +
+             "\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">");
+      for (int k = 0; k <= 4; ++k)
+        w.line("<stop offset=\"" + num(k / 4.0) + "\" stop-color=\"" + ramp(k / 4.0) + "\"/>");
+      w.line("</linearGradient>");
+    }
+    w.line("</defs>");
   }
   w.line("<g transform=\"scale(1,-1)\" fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">");
 
-  // Curvature heat-map: wide strokes of sub-pieces, under everything else.
+  // Rail speed heat-map: the widest strokes, under everything else.
+  if (any_speed) {
+    w.line("<g class=\"speed\" stroke-width=\"" + num(7.0 * stroke) + "\">");
+    for (const RailInfo& ri : rail_info) {
+      if (ri.speeds.empty()) continue;
+      w.line("<g class=\"rail-speed\"><title>" + escape(ri.name) + " (speed)</title>");
+      for (std::size_t k = 0; k < ri.speeds.size(); ++k) {
+        const double t = max_speed > min_speed ? (ri.speeds[k] - min_speed) / (max_speed - min_speed) : 1.0;
+        w.text += "<line class=\"speed-piece\"";
+        w.point_attr("x1", "y1", project(ri.speed_points[k], plane));
+        w.point_attr("x2", "y2", project(ri.speed_points[k + 1], plane));
+        w.text += " stroke=\"" + ramp(t) + "\"/>\n";
+      }
+      w.line("</g>");
+    }
+    w.line("</g>");
+  }
+
+  // Curvature heat-map: wide strokes of sub-pieces, under everything but the speed.
   if (layers.curvature) {
     w.line("<g class=\"curvature\" stroke-width=\"" + num(4.0 * stroke) + "\">");
     for (const SvgPath& sp : paths) {
@@ -393,6 +498,29 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     w.line("</g>");
   }
 
+  if (any_frames) {
+    w.line("<g class=\"frames\" stroke-width=\"" + num(0.6 * stroke) + "\">");
+    for (std::size_t r = 0; r < rails.size(); ++r) {
+      const RailInfo& ri = rail_info[r];
+      if (ri.frames.empty()) continue;
+      const glm::dvec3 forward = forward_axis_vector(rails[r].forward), up = local_up_vector(rails[r].forward);
+      w.line("<g class=\"rail-frames\"><title>" + escape(ri.name) + " (frames)</title>");
+      for (const RailSample& f : ri.frames) {
+        const glm::dvec3& p = f.transform.position;
+        const glm::dquat& q = f.transform.rotation;
+        for (int axis = 0; axis < 2; ++axis) {
+          const glm::dvec3 end = p + axis_length * (q * (axis == 0 ? forward : up));
+          w.text += axis == 0 ? "<line class=\"frame-forward\"" : "<line class=\"frame-up\"";
+          w.point_attr("x1", "y1", project(p, plane));
+          w.point_attr("x2", "y2", project(end, plane));
+          w.text += std::string(" stroke=\"") + (axis == 0 ? kFrameForwardColour : kFrameUpColour) + "\"/>\n";
+        }
+      }
+      w.line("</g>");
+    }
+    w.line("</g>");
+  }
+
   if (layers.knots) {
     w.line("<g class=\"knots\" stroke=\"#ffffff\" stroke-width=\"" + num(0.2 * stroke) + "\">");
     for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -432,11 +560,7 @@ Result<std::string> write_svg(const std::vector<SvgPath>& paths, const SvgOption
     for (std::size_t k = 0; k < legend.size(); ++k) {
       const double y = top + line_height * (static_cast<double>(k) + 0.8);
       const double x = view_x + margin;
-      if (legend[k].first.empty())
-        w.line("<rect x=\"" + num(x) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(3 * font) +
-               "\" height=\"" + num(0.8 * font) + "\" fill=\"url(#curvature-ramp)\"/>");
-      else
-        w.line("<rect x=\"" + num(x) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(3 * font) +
+      w.line("<rect x=\"" + num(x) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(3 * font) +
                "\" height=\"" + num(0.8 * font) + "\" fill=\"" + legend[k].first + "\"/>");
       w.line("<text x=\"" + num(x + 4 * font) + "\" y=\"" + num(y) + "\">" + escape(legend[k].second) + "</text>");
     }

@@ -62,12 +62,12 @@ int run_demo(const Argv& argv) {
   // A picture of the rail: top view (x right, z up), every layer but the tangent handles.
   SvgOptions picture;
   picture.plane = SvgPlane::kXZ;
-  picture.layers = {true, true, false, true, true, true};
+  picture.layers = {true, true, false, true, true, true, true, true};
   picture.flatten_tolerance = 0.01;
   picture.title = "pathrail demo: camera_rail.json (top view, x right, z up)";
   const std::string svg_file = out + "/camera_rail.svg";
   emit(svg_file, render_svg(file, input, std::nullopt, picture));
-  std::printf("wrote %s (picture: curves, control points, knots, flattened polyline, curvature)\n", svg_file.c_str());
+  std::printf("wrote %s (picture: curves, control points, knots, flattened polyline, curvature, rail frames, speed)\n", svg_file.c_str());
 
   // The main job: bake every rail and sample it at 60 fps over its whole duration.
   Result<RailSet> set = build_rail_set(file.paths, file.rails);

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "pathrail/baked_rail.hpp"
 #include "pathrail/path_builder.hpp"
 
 namespace pathrail::cli {
@@ -25,9 +26,13 @@ SvgLayers parse_svg_layers(const std::string& list) {
     else if (item == "flat") layers.flattened = true;
     else if (item == "curvature") layers.curvature = true;
     else if (item == "legend") layers.legend = true;
-    else if (item == "all") layers = {true, true, true, true, true, true};
-    else if (item == "none") layers = {false, false, false, false, false, false};
-    else usage_error("--layers: '" + item + "' is not one of control, knots, handles, flat, curvature, legend, all, none");
+    else if (item == "frames") layers.frames = true;
+    else if (item == "speed") layers.speed = true;
+    else if (item == "all") layers = {true, true, true, true, true, true, true, true};
+    else if (item == "none") layers = {false, false, false, false, false, false, false, false};
+    else
+      usage_error("--layers: '" + item +
+                  "' is not one of control, knots, handles, flat, curvature, legend, frames, speed, all, none");
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -52,7 +57,23 @@ std::string render_svg(const RailFile& file, const std::string& filename, const 
     paths[i].path = &baked[i];
     paths[i].control_polygon = raws[i]->points;
   }
-  Result<std::string> svg = write_svg(paths, options);
+  // Rails (frames and speed layers): every rail of the file, or those on the named path.
+  std::optional<RailSet> set;
+  std::vector<SvgRail> rails;
+  if ((options.layers.frames || options.layers.speed) && !file.rails.empty()) {
+    Result<RailSet> built = build_rail_set(file.paths, file.rails);
+    if (!built) input_error(filename + ": " + built.status().to_string());
+    set.emplace(std::move(built).value());
+    for (std::size_t r = 0; r < file.rails.size(); ++r) {
+      if (path_name && file.rails[r].path != *path_name) continue;
+      SvgRail rail;
+      rail.set = &*set;
+      rail.index = r;
+      rail.forward = file.rails[r].orientation.forward;
+      rails.push_back(rail);
+    }
+  }
+  Result<std::string> svg = write_svg(paths, options, rails);
   if (!svg) input_error(filename + ": " + svg.status().to_string());
   return std::move(svg).value();
 }

@@ -13,11 +13,12 @@ namespace pathrail::cli {
 /// The value flags `convert --to svg` takes besides --to and -o.
 const std::vector<std::string>& svg_value_flags();
 
-/// Parses a --layers list (control, knots, handles, flat, curvature, legend, all, none); usage
-/// error on an unknown name.
+/// Parses a --layers list (control, knots, handles, flat, curvature, legend, frames, speed, all,
+/// none); usage error on an unknown name.
 SvgLayers parse_svg_layers(const std::string& list);
 
-/// Renders every path of `file` (or the one named) as SVG text; bad input exits 1.
+/// Renders every path of `file` (or the one named) as SVG text, with the file's rails (those on the
+/// named path) when the frames or speed layer is on; bad input exits 1.
 std::string render_svg(const RailFile& file, const std::string& filename, const std::optional<std::string>& path_name,
                        const SvgOptions& options);
 

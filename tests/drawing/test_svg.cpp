@@ -1,10 +1,12 @@
 // SVG pictures: well-formed XML with the SVG 1.1 root, the path data are exact cubic Bézier
-// commands that re-evaluate to the curve, every layer and view plane, step paths, escaping.
+// commands that re-evaluate to the curve, every layer and view plane, step paths, escaping, and the
+// rail layers (frames as small axes, a speed heat-map).
 #include <cmath>
 #include <sstream>
 #include <vector>
 
 #include "drawing_helpers.hpp"
+#include "pathrail/baked_rail.hpp"
 #include "pathrail/path_builder.hpp"
 #include "pathrail/svg.hpp"
 #include "xml_check.hpp"
@@ -181,6 +183,131 @@ TEST_SUITE("Svg") {
     CHECK(parse_svg_plane("yz", &plane));
     CHECK(plane == SvgPlane::kYZ);
     CHECK_FALSE(parse_svg_plane("zx", &plane));
+  }
+
+  TEST_CASE("rail layers: frames as small axes and a speed heat-map, per rail") {
+    RawPath raw;
+    raw.name = "track";
+    raw.kind = PathKind::kCatmullRom;
+    raw.points = {{0, 0, 0}, {4, 1, 2}, {8, 0, -1}, {12, 2, 0}};
+    RawRail eased;
+    eased.name = "eased";
+    eased.path = "track";
+    eased.timing.mode = TimingMode::kDuration;
+    eased.timing.duration = 6.0;
+    eased.timing.ease.kind = Ease::Kind::kSmoothstep;
+    eased.timing.ease.name = "smoothstep";
+    eased.orientation.forward = ForwardAxis::kPosX;
+    RawRail steady;
+    steady.name = "steady";
+    steady.path = "track";
+    steady.timing.mode = TimingMode::kSpeed;
+    steady.timing.speed = 1.5;
+    steady.timing.start = 2.0;
+    Result<RailSet> set = build_rail_set({raw}, {eased, steady});
+    REQUIRE(set.ok());
+    const BakedPath path = bake(raw);
+    const std::vector<SvgRail> rails = {{&set.value(), 0, eased.orientation.forward},
+                                        {&set.value(), 1, steady.orientation.forward}};
+    SvgOptions o;
+    o.plane = SvgPlane::kXZ;
+    o.layers = {true, true, true, true, true, true, true, true};
+    o.speed_pieces = 50;
+    o.frame_axis_length = 0.75;
+    const std::string svg = write_svg({{&path, raw.points}}, o, rails).value();
+    const XmlCheck xml = check_xml(svg);
+    INFO(xml.error);
+    REQUIRE(xml.ok);
+
+    // Frames: 2 axis lines per frame, N from each rail's duration, grouped per rail in order.
+    std::vector<std::vector<const XmlElement*>> forward_lines, up_lines;
+    std::vector<const XmlElement*> pieces;
+    for (const XmlElement& e : xml.elements) {
+      auto c = e.attributes.find("class");
+      if (c == e.attributes.end()) continue;
+      if (c->second == "rail-frames") {
+        forward_lines.emplace_back();
+        up_lines.emplace_back();
+      }
+      if (c->second == "frame-forward" || c->second == "frame-up") {
+        REQUIRE(e.name == "line");
+        REQUIRE_FALSE(forward_lines.empty());
+        (c->second == "frame-forward" ? forward_lines : up_lines).back().push_back(&e);
+      }
+      if (c->second == "speed-piece") pieces.push_back(&e);
+    }
+    REQUIRE(forward_lines.size() == 2);
+    for (std::size_t r = 0; r < 2; ++r) {
+      const BakedRail& rail = set->rails()[r];
+      const int n = svg_auto_frame_count(rail.duration());
+      CHECK(n >= 3);
+      CHECK(n <= 24);
+      CHECK(forward_lines[r].size() == static_cast<std::size_t>(n));
+      CHECK(up_lines[r].size() == static_cast<std::size_t>(n));
+    }
+    // One axis line: the projected sample position and position + L * (rotation * local forward).
+    {
+      const BakedRail& rail = set->rails()[0];
+      const int n = svg_auto_frame_count(rail.duration());
+      const int k = n / 2 - 1;
+      const RailSample s = set->sample(0, rail.start_time() + rail.duration() * k / (n - 1));
+      const glm::dvec3 p = s.transform.position;
+      const glm::dvec3 end = p + o.frame_axis_length * (s.transform.rotation * forward_axis_vector(ForwardAxis::kPosX));
+      const XmlElement& line = *forward_lines[0][static_cast<std::size_t>(k)];
+      CHECK(std::stod(line.attributes.at("x1")) == doctest::Approx(p.x).epsilon(1e-12));
+      CHECK(std::stod(line.attributes.at("y1")) == doctest::Approx(p.z).epsilon(1e-12));
+      CHECK(std::stod(line.attributes.at("x2")) == doctest::Approx(end.x).epsilon(1e-12));
+      CHECK(std::stod(line.attributes.at("y2")) == doctest::Approx(end.z).epsilon(1e-12));
+      const glm::dvec3 up_end = p + o.frame_axis_length * (s.transform.rotation * local_up_vector(ForwardAxis::kPosX));
+      const XmlElement& up = *up_lines[0][static_cast<std::size_t>(k)];
+      CHECK(std::stod(up.attributes.at("x2")) == doctest::Approx(up_end.x).epsilon(1e-12));
+      CHECK(std::stod(up.attributes.at("y2")) == doctest::Approx(up_end.z).epsilon(1e-12));
+    }
+
+    // Speed: M pieces per rail; the fastest (|velocity| at its middle time) has the top colour.
+    REQUIRE(pieces.size() == 2 * static_cast<std::size_t>(o.speed_pieces));
+    double fastest = -1.0, slowest = 1e300;
+    std::size_t fastest_at = 0, slowest_at = 0;
+    for (std::size_t r = 0; r < 2; ++r) {
+      const BakedRail& rail = set->rails()[r];
+      for (int k = 0; k < o.speed_pieces; ++k) {
+        const double t = rail.start_time() + rail.duration() * (k + 0.5) / o.speed_pieces;
+        const double v = glm::length(set->sample(r, t).velocity);
+        const std::size_t at = r * static_cast<std::size_t>(o.speed_pieces) + static_cast<std::size_t>(k);
+        if (v > fastest) fastest = v, fastest_at = at;
+        if (v < slowest) slowest = v, slowest_at = at;
+      }
+    }
+    CHECK(fastest > slowest);
+    CHECK(pieces[fastest_at]->attributes.at("stroke") == "#fde725");  // the ramp's top colour
+    CHECK(pieces[slowest_at]->attributes.at("stroke") == "#440154");  // and its bottom
+    // The legend describes both layers, the speed range with the scale's gradient.
+    bool frames_legend = false, speed_legend = false;
+    for (const XmlElement& e : xml.elements) {
+      frames_legend = frames_legend || (e.name == "text" && e.text.find("frames: local forward axis") == 0);
+      speed_legend = speed_legend || (e.name == "text" && e.text.find("rail speed |velocity|") == 0);
+    }
+    CHECK(frames_legend);
+    CHECK(speed_legend);
+    CHECK(svg.find("fill=\"url(#speed-ramp)\"") != std::string::npos);
+
+    // Explicit frame counts; no rails means no rail layers; bad rails and options are errors.
+    o.frames_per_rail = 5;
+    const XmlCheck five = check_xml(write_svg({{&path, {}}}, o, {rails[1]}).value());
+    REQUIRE(five.ok);
+    int five_lines = 0;
+    for (const XmlElement& e : five.elements) five_lines += e.attributes.count("class") && e.attributes.at("class") == "frame-up";
+    CHECK(five_lines == 5);
+    const std::string plain = write_svg({{&path, {}}}, o).value();
+    CHECK(check_xml(plain).ok);
+    CHECK(plain.find("frame-forward") == std::string::npos);
+    CHECK(plain.find("speed-piece") == std::string::npos);
+    CHECK(write_svg({{&path, {}}}, o, {{&set.value(), 2, ForwardAxis::kNegZ}}).status().code() == ErrorCode::kOutOfRange);
+    CHECK(write_svg({{&path, {}}}, o, {{nullptr, 0, ForwardAxis::kNegZ}}).status().code() == ErrorCode::kMissingField);
+    o.speed_pieces = 0;
+    CHECK(write_svg({{&path, {}}}, o, rails).status().location() == "speed_pieces");
+    CHECK(svg_auto_frame_count(0.0) == 1);
+    CHECK(svg_auto_frame_count(100.0) == 24);
   }
 
   TEST_CASE("the xml checker rejects what is not well-formed") {
