@@ -147,6 +147,14 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
   if (set.rails().empty()) return Status(ErrorCode::kOutOfRange, "rails", "nothing to export (no rails)");
   if (!(options.fps > 0.0) || !std::isfinite(options.fps))
     return Status(ErrorCode::kOutOfRange, "fps", "must be a positive finite number");
+  if (Status s = check_gltf_axes(options.up_axis, options.unit_scale); !s) return s;
+  // Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,
+  // velocities) alike, since the map is linear.
+  const auto vec_to_gltf = [&](const glm::dvec3& v) {
+    Transform t;
+    t.position = v;
+    return app_to_gltf(t, options.up_axis, options.unit_scale).position;
+  };
   json doc = json::object();
   doc["asset"] = {{"version", "2.0"}, {"generator", "pathrail"}};
   doc["bufferViews"] = json::array();
@@ -183,14 +191,14 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
       if (path.kind() == PathKind::kStep) {
         interpolation = "STEP";
         for (std::size_t k = 0; k < key_times.size(); ++k)
-          if (Status s = push_vec(k < n ? seg[k].p[0] : path.end_point(), where, &values); !s) return s;
+          if (Status s = push_vec(vec_to_gltf(k < n ? seg[k].p[0] : path.end_point()), where, &values); !s) return s;
       } else {
         for (std::size_t k = 0; k <= n; ++k) {
           const glm::dvec3 in = k == 0 ? glm::dvec3(0.0) : 3.0 * (seg[k - 1].p[3] - seg[k - 1].p[2]) / (knots[k] - knots[k - 1]);
           const glm::dvec3 out = k == n ? glm::dvec3(0.0) : 3.0 * (seg[k].p[1] - seg[k].p[0]) / (knots[k + 1] - knots[k]);
           const glm::dvec3 value = k < n ? seg[k].p[0] : seg[n - 1].p[3];
           for (const glm::dvec3& v : {in, value, out})
-            if (Status s = push_vec(v, where, &values); !s) return s;
+            if (Status s = push_vec(vec_to_gltf(v), where, &values); !s) return s;
         }
       }
     } else {
@@ -198,7 +206,7 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
       for (double t : key_times) {
         const RailSample s = sample(t);
         for (const glm::dvec3& v : {s.velocity, s.transform.position, s.velocity})
-          if (Status st = push_vec(v, where, &values); !st) return st;
+          if (Status st = push_vec(vec_to_gltf(v), where, &values); !st) return st;
       }
     }
     std::vector<float> times32;
@@ -222,7 +230,10 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
     RailSample first;
     for (std::size_t j = 0; j < frames.size(); ++j) {
       const RailSample s = sample(frames[j]);
-      glm::dquat q = glm::normalize(s.transform.rotation);
+      Transform app = s.transform;
+      app.rotation = glm::normalize(app.rotation);
+      const Transform g = app_to_gltf(app, options.up_axis, options.unit_scale);
+      glm::dquat q = g.rotation;
       if (j > 0 && glm::dot(q, previous) < 0.0) q = -q;  // one hemisphere: no long-way slerps
       previous = q;
       for (double c : {q.x, q.y, q.z, q.w}) {
@@ -230,15 +241,15 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
         if (Status st = to_f32(c, where + "/rotation", &f); !st) return st;
         rotations.push_back(f);
       }
-      if (Status st = push_vec(s.transform.scale, where + "/scale", &scales); !st) return st;
-      if (s.transform.scale != glm::dvec3(1.0)) scaled = true;
+      if (Status st = push_vec(g.scale, where + "/scale", &scales); !st) return st;
+      if (g.scale != glm::dvec3(1.0)) scaled = true;
       float fy = 0.0f;
       if (Status st = to_f32(s.yfov, where + "/camera/yfov", &fy); !st) return st;
       yfovs.push_back(fy);
       if (j == 0) {
         first = s;
         first_yfov = s.yfov;
-        first_position = s.transform.position;
+        first_position = g.position;
         first_rotation = q;
       } else if (s.yfov != first_yfov) {
         yfov_changes = true;
@@ -264,8 +275,8 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
     if (rail.has_camera()) {
       const std::size_t camera_index = cameras.size();
       float zn = 0.0f, zf = 0.0f;
-      if (Status st = to_f32(first.znear, where + "/camera/znear", &zn); !st) return st;
-      if (Status st = to_f32(first.zfar, where + "/camera/zfar", &zf); !st) return st;
+      if (Status st = to_f32(first.znear / options.unit_scale, where + "/camera/znear", &zn); !st) return st;
+      if (Status st = to_f32(first.zfar / options.unit_scale, where + "/camera/zfar", &zf); !st) return st;
       if (!(zn > 0.0f) || !(zf > zn)) return Status(ErrorCode::kOutOfRange, where + "/camera", "znear/zfar do not fit float32 as 0 < znear < zfar");
       cameras.push_back({{"name", node["name"]},
                          {"type", "perspective"},

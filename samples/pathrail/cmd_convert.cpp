@@ -24,13 +24,16 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 }  // namespace
 
 int run_convert(const Argv& argv) {
-  std::vector<std::string> value_flags = {"--to", "-o", "--fps"};
+  std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--up", "--unit-scale"};
   value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
   const Args args(argv, value_flags, {});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   const std::optional<std::string> to = args.value("--to");
   if (!to) usage_error("--to is required (bezier)");
   const std::string& filename = args.positional()[0];
+  if (*to != "gltf")
+    for (const char* flag : {"--up", "--unit-scale"})
+      if (args.has(flag)) usage_error(std::string(flag) + " goes with --to gltf");
   if (*to == "bezier") {
     const RailFile file = load_rail_file(filename);
     Result<std::string> text = write_rail_json(to_bezier_file(filename, file));

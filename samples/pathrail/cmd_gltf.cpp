@@ -20,6 +20,22 @@ bool is_gltf_filename(const std::string& filename) {
   return ends(".glb") || ends(".gltf");
 }
 
+namespace {
+// --up y|z and --unit-scale S (application units per glTF metre); bad values are usage errors.
+void parse_axes(const Args& args, GltfUpAxis* up_axis, double* unit_scale) {
+  if (auto v = args.value("--up")) {
+    if (*v == "y") *up_axis = GltfUpAxis::kYUp;
+    else if (*v == "z") *up_axis = GltfUpAxis::kZUp;
+    else usage_error("--up must be y or z");
+  }
+  if (auto v = args.value("--unit-scale")) {
+    const auto f = parse_number(*v);
+    if (!f || !(*f > 0.0) || !std::isfinite(*f)) usage_error("--unit-scale must be a positive finite number");
+    *unit_scale = *f;
+  }
+}
+}  // namespace
+
 void write_rails_gltf(const RailSet& set, const std::string& filename) {
   const Status s = write_gltf_file(set, filename);
   if (!s) input_error(filename + ": " + s.to_string());
@@ -32,6 +48,7 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
     if (!f || !(*f > 0.0) || !std::isfinite(*f)) usage_error("--fps must be a positive number");
     options.fps = *f;
   }
+  parse_axes(args, &options.up_axis, &options.unit_scale);
   const RailFile file = load_rail_file(filename);
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(filename + ": " + set.status().to_string());
@@ -52,7 +69,9 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
 int sample_gltf(const Args& args, const std::string& filename, double fps, std::optional<double> start,
                 long long frames, std::optional<double> duration, const std::string& format) {
   if (args.has("--rail")) usage_error("--rail is for rail files; a glTF file takes --animation NAME|INDEX");
-  Result<GltfDocument> doc = read_gltf_file(filename);
+  GltfReadOptions read_options;
+  parse_axes(args, &read_options.up_axis, &read_options.unit_scale);
+  Result<GltfDocument> doc = read_gltf_file(filename, read_options);
   if (!doc) input_error(filename + ": " + doc.status().to_string());
   for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
   if (doc->animations.empty()) input_error(filename + ": animations: the file has no animation");

@@ -12,7 +12,8 @@
 namespace pathrail::cli {
 
 int run_sample(const Argv& argv) {
-  const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o"}, {"--velocity"});
+  const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o", "--up", "--unit-scale"},
+                  {"--velocity"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   if (args.has("--frames") && args.has("--duration")) usage_error("give --frames or --duration, not both");
   const std::string format = args.value("--format").value_or("csv");
@@ -38,7 +39,8 @@ int run_sample(const Argv& argv) {
 
   const std::string& filename = args.positional()[0];
   if (is_gltf_filename(filename)) return sample_gltf(args, filename, fps, start, frames, duration, format);
-  if (args.has("--animation")) usage_error("--animation is for glTF files (.glb, .gltf)");
+  for (const char* flag : {"--animation", "--up", "--unit-scale"})
+    if (args.has(flag)) usage_error(std::string(flag) + " is for glTF files (.glb, .gltf)");
   const RailFile file = load_rail_file(filename);
   const RawRail& chosen = select_rail(file, filename, args.value("--rail"));
   Result<RailSet> set = build_rail_set(file.paths, file.rails);

@@ -50,6 +50,31 @@ SUBCASE("sample on glTF files: animation choice, weights, errors") {
   CHECK(b.err.find("bad.gltf: animations: expected an array") != std::string::npos);
 }
 
+SUBCASE("--up and --unit-scale on convert --to gltf and sample") {
+  const std::string interp = kGltf + "InterpolationTest/glTF-Binary/InterpolationTest.glb";
+  const CliResult y = run_cli("sample '" + interp + "' --animation 'Linear Translation' --fps 1 --frames 1");
+  const CliResult z = run_cli("sample '" + interp + "' --animation 'Linear Translation' --fps 1 --frames 1 --up z --unit-scale 100");
+  INFO(z.err);
+  REQUIRE(y.exit_code == 0);
+  REQUIRE(z.exit_code == 0);
+  CHECK(y.out != z.out);
+  CHECK(run_cli("sample '" + interp + "' --animation 0 --up x").exit_code == 2);
+  CHECK(run_cli("sample '" + interp + "' --animation 0 --unit-scale 0").exit_code == 2);
+  CHECK(run_cli("sample '" + interp + "' --animation 0 --unit-scale abc").exit_code == 2);
+  CHECK(run_cli("sample '" + kSamples + "camera_rail.json' --up z").exit_code == 2);
+  const std::string out = std::string(PATHRAIL_TEST_OUTPUT) + "/cli_rail_zup.glb";
+  const CliResult c = run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --up z --unit-scale 100 -o '" + out + "'");
+  INFO(c.err);
+  REQUIRE(c.exit_code == 0);
+  pathrail::GltfReadOptions options;
+  options.up_axis = pathrail::GltfUpAxis::kZUp;
+  options.unit_scale = 100.0;
+  CHECK(pathrail::read_gltf_file(out, options).ok());
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --unit-scale -1").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --up q").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --up z").exit_code == 2);
+}
+
 SUBCASE("demo also writes the rails as glTF") {
   const std::string dir = std::string(PATHRAIL_TEST_OUTPUT) + "/demo-gltf";
   const CliResult r = run_cli("demo --out '" + dir + "'");

@@ -133,6 +133,34 @@ struct GltfDocument {
   int find_animation(std::string_view name_or_index) const noexcept;
 };
 
+/// Which axis is up on the application side of import and export. glTF itself is always +Y up
+/// (right-handed, -Z forward for cameras).
+enum class GltfUpAxis {
+  kYUp,  ///< The application is Y-up like glTF: coordinates are taken as they are.
+  kZUp,  ///< The application is Z-up: (x, y, z) in glTF is (x, -z, y) in the application.
+};
+
+/// glTF -> application frame (the one conversion import applies; app_to_gltf is its inverse).
+/// With A the rotation taking glTF axes to application axes (identity for kYUp, +90 degrees about
+/// X for kZUp) and s = unit_scale (application units per glTF metre):
+///  - position -> s A position (also right for translation tangents and velocities, which are
+///    differences of positions: the map is linear);
+///  - rotation -> A rotation A^-1 (for kZUp: w kept, the vector part rotated like a position but
+///    not scaled; exact, and linear, so CUBICSPLINE rotation tangents convert the same way);
+///  - scale -> its components permuted like the axes (kZUp: (sx, sy, sz) -> (sx, sz, sy)), never
+///    negated or multiplied by s.
+/// kYUp with unit_scale 1 returns `gltf` unchanged, bit for bit. unit_scale is not checked here
+/// (see check_gltf_unit_scale).
+Transform gltf_to_app(const Transform& gltf, GltfUpAxis up_axis, double unit_scale) noexcept;
+
+/// Application -> glTF frame, the inverse of gltf_to_app: position -> A^-1 position / s, rotation
+/// -> A^-1 rotation A, scale permuted back (for kZUp: (x, y, z)_app -> (x, z, -y)_glTF).
+Transform app_to_gltf(const Transform& app, GltfUpAxis up_axis, double unit_scale) noexcept;
+
+/// OK when `unit_scale` is finite and > 0 and `up_axis` is one of the enumerators; otherwise
+/// kOutOfRange at location "unit_scale" (or "up_axis") with a message saying what is wrong.
+Status check_gltf_axes(GltfUpAxis up_axis, double unit_scale);
+
 /// Limits and policy of the loader. Every limit is inclusive and exceeding one is kLimitExceeded.
 struct GltfReadOptions {
   std::size_t max_file_bytes = std::size_t{64} << 20;      ///< The .gltf/.glb itself (fstat'ed first).
@@ -140,6 +168,13 @@ struct GltfReadOptions {
   bool allow_external_files = true;  ///< false: only data: URIs and the GLB chunk are used.
   int max_json_depth = 64;           ///< Nesting of arrays and objects in the JSON.
   std::size_t max_keys = 1000000;    ///< Keys of one sampler.
+  /// Up axis of the application: kZUp converts glTF's Y-up data to Z-up on import (gltf_to_app on
+  /// every translation, rotation and scale value and tangent, and on node rest transforms).
+  GltfUpAxis up_axis = GltfUpAxis::kYUp;
+  /// Application units per glTF metre (finite, > 0; else kOutOfRange): translations, their
+  /// tangents, node rest translations and camera znear/zfar/xmag/ymag are multiplied by it. Morph
+  /// weights, yfov and aspect ratio are unchanged.
+  double unit_scale = 1.0;
 };
 
 /// Parses glTF or GLB bytes already in memory (GLB when they start with "glTF"). `base_dir` is the
@@ -152,6 +187,9 @@ Result<GltfDocument> read_gltf_memory(std::string_view bytes, const std::string&
 /// Reads a .gltf or .glb file (by content, not by extension). kIoError when it cannot be opened or
 /// is not a regular file, kLimitExceeded when larger than max_file_bytes; then as read_gltf_memory
 /// with the file's folder as base_dir.
+///
+/// Both readers return the document in the application frame of options.up_axis and
+/// options.unit_scale (gltf_to_app, applied after validation); a bad unit_scale is kOutOfRange.
 Result<GltfDocument> read_gltf_file(const std::string& filename, const GltfReadOptions& options = {});
 
 /// Samples one sampler at `time` (seconds) into `out` (sampler.components numbers), per the spec:
@@ -213,6 +251,12 @@ struct GltfExportOptions {
   bool binary = true;
   /// Animation name written into the file.
   std::string animation_name = "pathrail";
+  /// Up axis of the rails: kZUp converts them back to glTF's Y-up on export (app_to_gltf on every
+  /// translation value and tangent, rotation, scale and the nodes' rest transforms).
+  GltfUpAxis up_axis = GltfUpAxis::kYUp;
+  /// Rail units per glTF metre (finite, > 0; else kOutOfRange): translations, tangents and the
+  /// camera's znear/zfar are divided by it. yfov is unchanged.
+  double unit_scale = 1.0;
 };
 
 /// Exports every rail of `set` (with the given file names, one per rail, for node names) as a
@@ -227,7 +271,9 @@ struct GltfExportOptions {
 ///  - yfov, LINEAR through KHR_animation_pointer, only when the yfov changes.
 /// Times are rail times (seconds) from the rail's start. Errors: kOutOfRange on a negative time or
 /// one that does not fit float32, kBadCount when two keys collapse to the same float32 time,
-/// kNotFinite on a non-finite value, kOutOfRange on an empty set or bad fps. Never throws.
+/// kNotFinite on a non-finite value, kOutOfRange on an empty set, bad fps or bad unit_scale. Values
+/// are converted from the rails' frame with app_to_gltf (options.up_axis, options.unit_scale).
+/// Never throws.
 Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& options = {});
 
 /// Exports (as export_gltf) and writes `filename` atomically (write_file_atomic): GLB for ".glb",
