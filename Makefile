@@ -8,7 +8,7 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 GENERATOR  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 
-.PHONY: deps configure build demo test test-asan test-tsan bench clean
+.PHONY: deps configure build demo test test-asan test-tsan fuzz-smoke bench clean
 
 deps:
 	@sh scripts/install-deps.sh
@@ -40,10 +40,21 @@ test-tsan: deps
 	cmake --build $(BUILD_TSAN) -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(BUILD_TSAN) --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
+# The libFuzzer targets (clang, ASan + UBSan), each for FUZZ_SECONDS on the seed corpus.
+FUZZ_SECONDS ?= 30
+fuzz-smoke: deps
+	cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DPATHRAIL_SANITIZE=address,undefined -DPATHRAIL_BUILD_FUZZ=ON -DPATHRAIL_BUILD_TESTS=OFF \
+	  -DPATHRAIL_BUILD_SAMPLES=OFF -DPATHRAIL_INSTALL=OFF
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_rail_json
+	mkdir -p build-fuzz/corpus/rail_json
+	build-fuzz/tests/fuzz/fuzz_rail_json -max_total_time=$(FUZZ_SECONDS) -timeout=5 -rss_limit_mb=2048 \
+	  -max_len=65536 build-fuzz/corpus/rail_json tests/fuzz/corpus/rail_json
+
 bench: deps
 	cmake -S . -B build-bench $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DPATHRAIL_BUILD_BENCH=ON -DPATHRAIL_BUILD_TESTS=OFF
 	cmake --build build-bench -j $(JOBS)
 	@for b in build-bench/bench/bench_*; do [ -x "$$b" ] && "$$b"; done
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN) build-bench
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN) build-bench build-fuzz

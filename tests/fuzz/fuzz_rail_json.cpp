@@ -1,0 +1,60 @@
+// Fuzz target 1 of issue 8: rail-file bytes -> parse -> validate -> build every rail -> sample at
+// 0, the end, -0.0, NaN, infinities and a value from the input -> convert to Bézier -> write ->
+// read back, which must give the same file. Any crash, sanitizer report or mismatch is a bug.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "pathrail/baked_rail.hpp"
+#include "pathrail/bezier_export.hpp"
+#include "pathrail/json.hpp"
+
+namespace {
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  pathrail::Result<pathrail::RailFile> file = pathrail::read_rail_json(text);
+  if (!file) return 0;  // a clean error is the expected outcome for most inputs
+
+  // Reading back what we write gives the same document.
+  pathrail::Result<std::string> written = pathrail::write_rail_json(file.value());
+  check(written.ok());
+  pathrail::Result<pathrail::RailFile> again = pathrail::read_rail_json(written.value());
+  check(again.ok());
+  pathrail::Result<std::string> rewritten = pathrail::write_rail_json(again.value());
+  check(rewritten.ok() && rewritten.value() == written.value());
+
+  // Every path converts to Bézier, and that converts back to the same segments.
+  for (const pathrail::RawPath& raw : file->paths) {
+    pathrail::Result<pathrail::BakedPath> path = pathrail::build_path(raw);
+    check(path.ok());
+    pathrail::Result<pathrail::BakedPath> bezier = pathrail::build_path(pathrail::to_bezier_path(path.value()));
+    check(bezier.ok() && bezier->segment_count() == path->segment_count());
+  }
+
+  pathrail::Result<pathrail::RailSet> set = pathrail::build_rail_set(file->paths, file->rails);
+  check(set.ok());
+  double extra = 0.0;
+  if (size >= sizeof(double)) std::memcpy(&extra, data + size - sizeof(double), sizeof(double));
+  for (std::size_t i = 0; i < set->rails().size(); ++i) {
+    const pathrail::BakedRail& rail = set->rails()[i];
+    const double times[] = {0.0, -0.0, rail.start_time(), rail.start_time() + rail.duration(),
+                            std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY, extra};
+    for (double t : times) {
+      const pathrail::RailSample s = set->sample(i, t);
+      check(finite(s.transform.position) && std::isfinite(s.distance));
+      const glm::dquat& q = s.transform.rotation;
+      check(std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1.0) < 1e-9);
+    }
+  }
+  return 0;
+}
