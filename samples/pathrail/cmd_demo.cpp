@@ -46,10 +46,15 @@ int run_demo(const Argv& argv) {
     if (!built) input_error(input + ": " + built.status().to_string());
     const BakedPath& path = built.value();
     bezier.paths.push_back(to_bezier_path(path));
-    int worst_c = 2;
-    for (const JoinContinuity& j : analyze_continuity(path)) worst_c = j.c < worst_c ? j.c : worst_c;
+    int worst_c = 2, worst_g = 2;
+    for (const JoinContinuity& j : analyze_continuity(path)) {
+      worst_c = j.c < worst_c ? j.c : worst_c;
+      worst_g = j.g < worst_g ? j.g : worst_g;
+    }
     report += "path " + path.name() + ": " + path_kind_name(path.kind()) + ", " + std::to_string(path.segment_count()) +
-              " segments, length " + format_number(path.length()) + ", C" + std::to_string(worst_c) + " at every join\n";
+              " segments, length " + format_number(path.length()) + ", at least C" + std::to_string(worst_c) + " and G" +
+              std::to_string(worst_g) + " at every join (C^k in the " + (path.has_times() ? "time" : "global") +
+              " parameter)\n";
   }
   Result<std::string> text = write_rail_json(bezier);
   if (!text) input_error(input + ": " + text.status().to_string());
