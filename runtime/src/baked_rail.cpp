@@ -194,6 +194,8 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
       // the other timings give.
       p.distance = path_.closed() && duration_ > 0.0 && tau >= duration_ ? L : path_.distance_of(p.at);
       p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
+      p.position = path_.position(p.at);
+      p.tangent = path_.unit_tangent(p.at);
       return p;
     }
     case TimingMode::kSpeed:
@@ -213,22 +215,26 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
   }
   p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
   p.speed = m.moving ? rate * m.direction : 0.0;
+  p.position = path_.position(p.at);
+  p.tangent = path_.unit_tangent(p.at);
   return p;
 }
 
-glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3& position, const glm::dvec3* target) const noexcept {
+glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
   const ForwardAxis axis = orientation_.forward;
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
-  const glm::dvec3 tangent = path_.unit_tangent(p.at);
+  const glm::dvec3& position = p.position;
+  const glm::dvec3& tangent = p.tangent;
   const bool has_tangent = tangent != glm::dvec3(0.0);
+  auto rmf_normal = [&] { return rmf_.normal_at(p.at, p.distance, position, tangent); };
   switch (orientation_.mode) {
     case OrientationMode::kRmf:
-      if (has_tangent) q = frame_rotation(tangent, rmf_.normal_at(path_, p.at, p.distance), axis);
+      if (has_tangent) q = frame_rotation(tangent, rmf_normal(), axis);
       break;
     case OrientationMode::kTangent:
       if (has_tangent) {
         // Where the tangent is parallel to up, the rotation-minimizing frame's up is used.
-        const glm::dvec3 up = perpendicular_up(tangent, orientation_.up, rmf_.normal_at(path_, p.at, p.distance));
+        const glm::dvec3 up = perpendicular_up(tangent, orientation_.up, rmf_normal());
         q = frame_rotation(tangent, up, axis);
       }
       break;
@@ -238,7 +244,7 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3& position
       // Looking at a point it stands on, the rail looks along its tangent instead.
       glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
       if (forward == glm::dvec3(0.0)) break;
-      const glm::dvec3 fallback = has_tangent ? rmf_.normal_at(path_, p.at, p.distance) : glm::dvec3(0, 0, 1);
+      const glm::dvec3 fallback = has_tangent ? rmf_normal() : glm::dvec3(0, 0, 1);
       q = frame_rotation(forward, perpendicular_up(forward, orientation_.up, fallback), axis);
       break;
     }
@@ -276,12 +282,11 @@ glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::
     Motion shifted = m;
     shifted.tau = m.tau + dtau;
     const Placement p = place(shifted, nullptr);
-    const glm::dvec3 position = path_.position(p.at);
     if (target_rail) {
       const glm::dvec3 moving_target = target_rail->position_at(time + dt);
-      return orientation(p, position, &moving_target);
+      return orientation(p, &moving_target);
     }
-    return orientation(p, position, target);
+    return orientation(p, target);
   };
   // Rotation vector of b a^-1 (world axis times angle).
   auto rotation_vector = [](const glm::dquat& b, const glm::dquat& a) {
@@ -324,8 +329,8 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   RailSample s;
   s.time = time;
   s.distance = p.distance;
-  s.transform.position = path_.position(p.at);
-  s.transform.rotation = orientation(p, s.transform.position, target);
+  s.transform.position = p.position;
+  s.transform.rotation = orientation(p, target);
   if (has_scale_) s.transform.scale = scale_.value(p.distance);
   s.yfov = has_yfov_keys_ ? yfov_.value(p.distance) : camera_.yfov;
   s.znear = camera_.znear;
@@ -333,7 +338,7 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   if (timing_mode_ == TimingMode::kKeys) {
     if (m.moving) s.velocity = path_.evaluate_time(path_.start_time() + m.tau).d1 * m.direction;
   } else {
-    s.velocity = path_.unit_tangent(p.at) * p.speed;
+    s.velocity = p.tangent * p.speed;
   }
   if (std::isfinite(time)) s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
   return s;
@@ -343,7 +348,7 @@ RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* 
   return sample_impl(time, cursor, target_position, nullptr);
 }
 
-glm::dvec3 BakedRail::position_at(double time) const noexcept { return path_.position(place(motion(time), nullptr).at); }
+glm::dvec3 BakedRail::position_at(double time) const noexcept { return place(motion(time), nullptr).position; }
 
 Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options) {
   return RailBuilderAccess::build(rail, path, options);

@@ -112,14 +112,19 @@ RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const 
 
 glm::dvec3 RotationMinimizingFrames::normal_at(const BakedPath& path, SegmentLocation at, double distance) const noexcept {
   if (samples_.empty()) return up_;
+  return normal_at(at, distance, path.position(at), path.unit_tangent(at));
+}
+
+glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                                               const glm::dvec3& tangent) const noexcept {
+  if (samples_.empty()) return up_;
   const double scaled = at.u * per_segment_;
   int k = scaled >= per_segment_ ? per_segment_ : static_cast<int>(scaled);
   if (k < 0) k = 0;
   const Sample& s = samples_[at.segment * (per_segment_ + 1) + static_cast<std::size_t>(k)];
-  const glm::dvec3 tangent = path.unit_tangent(at);
   glm::dvec3 normal = s.normal;
   if (static_cast<double>(k) != scaled) {
-    normal = double_reflection(s.position, s.tangent, s.normal, path.position(at), tangent, length_);
+    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, length_);
   }
   normal = perpendicular_up(tangent, normal, s.normal);
   if (twist_ != 0.0 && length_ > 0.0) {

@@ -82,10 +82,12 @@ class BakedRail {
     SegmentLocation at;
     double distance = 0.0;
     double speed = 0.0;  // d distance / d time (0 in keys timing), signed by direction
+    glm::dvec3 position{0.0};  // of `at`, evaluated once for every channel
+    glm::dvec3 tangent{0.0};   // unit tangent at `at` (zero on a path that never moves)
   };
   Motion motion(double time) const noexcept;
   Placement place(const Motion& m, RailCursor* cursor) const noexcept;
-  glm::dquat orientation(const Placement& p, const glm::dvec3& position, const glm::dvec3* target) const noexcept;
+  glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
   RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
 

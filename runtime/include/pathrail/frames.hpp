@@ -32,6 +32,10 @@ class RotationMinimizingFrames {
   /// `distance` (it sets the share of a closed path's twist; the start location {0, 0} takes none,
   /// even when a closed path located distance L there); perpendicular to path.unit_tangent(at).
   glm::dvec3 normal_at(const BakedPath& path, SegmentLocation at, double distance) const noexcept;
+  /// The same when the caller already has the location's position and unit tangent (the sampler
+  /// does), so they are not evaluated again.
+  glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                       const glm::dvec3& tangent) const noexcept;
   /// The twist (radians) spread along a closed loop; 0 on an open path.
   double closing_twist() const noexcept { return twist_; }
 
