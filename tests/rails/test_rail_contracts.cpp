@@ -12,6 +12,7 @@
 #include <new>
 #include <thread>
 
+#include "pathrail/rail_batch.hpp"
 #include "rail_helpers.hpp"
 
 namespace {
@@ -258,6 +259,25 @@ TEST_SUITE("RailContracts") {
       const RailSample at_nan = f.set.sample(i, nan), at_start = f.set.sample(i, rail.start_time());
       CHECK_VEC3_NEAR(at_nan.transform.position, at_start.transform.position, 0.0);
       CHECK(quat_distance(at_nan.transform.rotation, at_start.transform.rotation) == 0.0);
+    }
+  }
+}
+
+TEST_SUITE("RailBatch") {
+  TEST_CASE("sample_frames fills a span bit-identical to sampling each frame time") {
+    const Fixture f = make_fixture();
+    for (std::size_t i : f.rails) {
+      CAPTURE(i);
+      std::vector<RailSample> batch(240), single(240);
+      sample_frames(f.set, i, -0.5, 60.0, batch.data(), batch.size());
+      for (std::size_t k = 0; k < single.size(); ++k) single[k] = f.set.sample(i, -0.5 + static_cast<double>(k) / 60.0);
+      CHECK(std::memcmp(batch.data(), single.data(), single.size() * sizeof(RailSample)) == 0);
+      if (f.set.rails()[i].target_rail_index() < 0) {
+        std::vector<RailSample> own(240);
+        RailCursor cursor;
+        sample_frames(f.set.rails()[i], -0.5, 60.0, own.data(), own.size(), &cursor);
+        CHECK(std::memcmp(own.data(), single.data(), single.size() * sizeof(RailSample)) == 0);
+      }
     }
   }
 }
