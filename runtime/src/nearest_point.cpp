@@ -356,24 +356,26 @@ std::size_t count_near_minima(const BakedPath& path, const glm::dvec3& point, do
   const double limit = limit_root * limit_root;
   const double length = path.length();
   Solver solver{&options};
+  // A cluster is the minima within `separation` of its first one (not a chain of neighbours: the
+  // evenly spaced minima round a circle's center must count as many clusters, not one).
   std::size_t clusters = 0;
-  double first = 0.0, last = -kInf;
+  double first = 0.0, anchor = -kInf;
   const auto& segments = path.segments();
   for (std::size_t i = 0; i < segments.size(); ++i) {
     if (box_distance2(segments[i], point) > limit) continue;
     segment_candidates(segments[i], point, 0.0, 1.0, &solver, [&](double u, double f, bool is_min) {
       if (!is_min || f > limit) return;
       const double d = path.distance_of(SegmentLocation{i, u});
-      if (clusters == 0 || d - last > separation) {
+      if (clusters == 0 || d - anchor > separation) {
         if (clusters < capacity && out != nullptr) out[clusters] = d;
         if (clusters == 0) first = d;
+        anchor = d;
         ++clusters;
       }
-      last = d;
     });
   }
-  // On a closed path, the last cluster may continue through the seam into the first.
-  if (path.closed() && clusters >= 2 && first + length - last <= separation) --clusters;
+  // On a closed path, the last cluster may lie within `separation` of the first through the seam.
+  if (path.closed() && clusters >= 2 && first + length - anchor <= separation) --clusters;
   return clusters == 0 ? 1 : clusters;
 }
 

@@ -62,6 +62,20 @@ TEST_CASE("tracker at the center of a circle reports ambiguity and never jumps")
   CHECK(r.projection.point.x == doctest::Approx(5.0).epsilon(1e-9));
 }
 
+TEST_CASE("tracker with default options at the center of a circle counts the minima all round") {
+  // The minima round the center are evenly spaced, closer together than the default window: they
+  // must not chain into one group.
+  for (int keys : {16, 64}) {
+    const BakedPath path = circle(keys, 5.0);
+    PathTracker tracker;
+    const TrackResult r = tracker.update(path, {0.0, 0.0, 0.0});
+    CHECK(r.ambiguous);
+    // Groups span at most the window (5% of the length), so there are at least 1 / 0.05 / 2 of them.
+    CHECK(r.near_minima >= 10);
+    CHECK(r.near_minima <= 2 * static_cast<std::size_t>(keys));
+  }
+}
+
 TEST_CASE("tracker on a hairpin follows one leg and does not jump to the other") {
   const BakedPath path = hairpin();
   TrackerOptions options;

@@ -72,8 +72,9 @@ Projection project_between(const BakedPath& path, const glm::dvec3& point, doubl
 /// Counts the distinct local minima of |p - point| along the whole path whose distance is within
 /// `tolerance` (world units) of the global minimum `best` (its squared distance, as project()
 /// returns it): 1 for a clear answer, several at the center of a circle or midway between the two
-/// legs of a hairpin. Minima closer together along the path than `separation` (world units) count
-/// once. Writes the distances along the path of the first `capacity` of them into `out` (may be
+/// legs of a hairpin. Minima within `separation` (world units, along the path) of the first of a
+/// group count once; the group is not chained, so the evenly spaced minima round a circle's center
+/// give about length / separation groups. Writes the distances along the path of the first `capacity` of them into `out` (may be
 /// null when capacity is 0). Exact like project().
 std::size_t count_near_minima(const BakedPath& path, const glm::dvec3& point, double best, double tolerance,
                               double separation, double* out, std::size_t capacity,
