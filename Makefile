@@ -8,7 +8,7 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 GENERATOR  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 
-.PHONY: deps configure build demo test test-asan test-tsan fuzz-smoke bench clean
+.PHONY: deps configure build demo test test-asan test-tsan fuzz-build fuzz fuzz-smoke bench clean
 
 deps:
 	@sh scripts/install-deps.sh
@@ -40,16 +40,49 @@ test-tsan: deps
 	cmake --build $(BUILD_TSAN) -j $(JOBS)
 	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(BUILD_TSAN) --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
-# The libFuzzer targets (clang, ASan + UBSan), each for FUZZ_SECONDS on the seed corpus.
-FUZZ_SECONDS ?= 30
-fuzz-smoke: deps
-	cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The libFuzzer targets (tests/fuzz; clang, ASan + UBSan) in $(BUILD_FUZZ). `make fuzz` runs each for
+# FUZZ_SECONDS, `make fuzz-smoke` (CI) for FUZZ_SMOKE_SECONDS; both two at a time (make -j2 over
+# fuzz-run-<target>; a crash or violated property fails the run and names the reproducer in
+# $(BUILD_FUZZ)/artifacts/<target>/). New corpus entries go to $(BUILD_FUZZ)/corpus/<target>; the
+# checked-in seeds (tests/fuzz/corpus/) and regression inputs (tests/regress/) are read only.
+BUILD_FUZZ         ?= build-fuzz
+FUZZ_TARGETS       ?= rail_json gltf_import builder_numerics arc_length export_roundtrip
+FUZZ_SECONDS       ?= 300
+FUZZ_SMOKE_SECONDS ?= 45
+FUZZ_PARALLEL      ?= 2
+FUZZ_TIME          ?= $(FUZZ_SECONDS)
+# Longest input per target: files for the parsers, a few hundred numbers for the numeric targets.
+FUZZ_MAX_LEN_rail_json        := 65536
+FUZZ_MAX_LEN_gltf_import      := 65536
+FUZZ_MAX_LEN_builder_numerics := 4096
+FUZZ_MAX_LEN_arc_length       := 4096
+FUZZ_MAX_LEN_export_roundtrip := 4096
+
+fuzz-build: deps
+	cmake -S . -B $(BUILD_FUZZ) $(GENERATOR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DPATHRAIL_SANITIZE=address,undefined -DPATHRAIL_BUILD_FUZZ=ON -DPATHRAIL_BUILD_TESTS=OFF \
 	  -DPATHRAIL_BUILD_SAMPLES=OFF -DPATHRAIL_INSTALL=OFF
-	cmake --build build-fuzz -j $(JOBS) --target fuzz_rail_json
-	mkdir -p build-fuzz/corpus/rail_json
-	build-fuzz/tests/fuzz/fuzz_rail_json -max_total_time=$(FUZZ_SECONDS) -timeout=5 -rss_limit_mb=2048 \
-	  -max_len=65536 build-fuzz/corpus/rail_json tests/fuzz/corpus/rail_json
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+
+fuzz: fuzz-build
+	@$(MAKE) --no-print-directory -j $(FUZZ_PARALLEL) FUZZ_TIME=$(FUZZ_SECONDS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
+
+fuzz-smoke: fuzz-build
+	@$(MAKE) --no-print-directory -j $(FUZZ_PARALLEL) FUZZ_TIME=$(FUZZ_SMOKE_SECONDS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
+
+# One target for FUZZ_TIME seconds; its log is $(BUILD_FUZZ)/fuzz_<target>.log, a summary line here.
+fuzz-run-%:
+	@mkdir -p $(BUILD_FUZZ)/corpus/$* $(BUILD_FUZZ)/artifacts/$*
+	@echo "fuzz_$*: $(FUZZ_TIME) s"
+	@if $(BUILD_FUZZ)/tests/fuzz/fuzz_$* -max_total_time=$(FUZZ_TIME) -timeout=10 -rss_limit_mb=2048 \
+	     -malloc_limit_mb=1024 -max_len=$(FUZZ_MAX_LEN_$*) -print_final_stats=1 \
+	     -artifact_prefix=$(BUILD_FUZZ)/artifacts/$*/ $(BUILD_FUZZ)/corpus/$* tests/fuzz/corpus/$* tests/regress/$* \
+	     > $(BUILD_FUZZ)/fuzz_$*.log 2>&1; then \
+	  echo "fuzz_$*: ok, $$(sed -n 's/^stat::number_of_executed_units: *//p' $(BUILD_FUZZ)/fuzz_$*.log) runs," \
+	       "corpus $$(ls $(BUILD_FUZZ)/corpus/$* | wc -l) new files"; \
+	else \
+	  tail -n 60 $(BUILD_FUZZ)/fuzz_$*.log; echo "fuzz_$*: FAILED (reproducer in $(BUILD_FUZZ)/artifacts/$*/)"; exit 1; \
+	fi
 
 bench: deps
 	cmake -S . -B build-bench $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DPATHRAIL_BUILD_BENCH=ON -DPATHRAIL_BUILD_TESTS=OFF
@@ -57,4 +90,4 @@ bench: deps
 	@for b in build-bench/bench/bench_*; do [ -x "$$b" ] && "$$b"; done
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN) build-bench build-fuzz
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN) build-bench $(BUILD_FUZZ)

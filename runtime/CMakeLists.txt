@@ -24,6 +24,8 @@ add_library(pathrail_runtime
   src/detail/arc_length_quadrature.cpp
   src/batch_eval.cpp
   src/nearest_point.cpp src/markers.cpp src/speed_profile.cpp
+  src/scurve_profile.cpp src/curvature_profile.cpp src/rail_profile.cpp
+  src/auto_dolly.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)
 set_target_properties(pathrail_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME pathrail_runtime)

@@ -84,6 +84,9 @@ Status read_regular_file(const std::string& filename, std::size_t cap, std::stri
 struct Sandbox {
   std::filesystem::path root;  // canonical asset folder; empty = refuse every file
   std::size_t max_bytes = 0;
+  // The first file refused for its size (tinygltf would report it as a plain load failure).
+  Status limit_error;
+  std::string limit_file;  // as tinygltf asked for it
 };
 
 // The canonical form of `filename` when it is a regular file inside the sandbox, else empty.
@@ -123,6 +126,11 @@ bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::strin
     }
     std::string bytes;
     const Status s = read_regular_file(canon, box.max_bytes, &bytes);
+    if (s.code() == ErrorCode::kLimitExceeded && box.limit_error.ok()) {
+      Sandbox& writable = *static_cast<Sandbox*>(user);
+      writable.limit_error = s;
+      writable.limit_file = filename;
+    }
     if (!s) {
       if (err) *err += s.message() + "\n";
       return false;
@@ -149,29 +157,83 @@ bool noop_image_loader(tinygltf::Image*, const int, std::string*, std::string*, 
 // ---------------------------------------------------------------------------------------------
 // JSON pre-pass
 
-// Maximum nesting of arrays and objects, counted without parsing (so a hostile depth never
-// reaches a recursive parser).
-Status check_depth(std::string_view text, int max_depth) {
-  int depth = 0;
-  bool in_string = false, escape = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (escape) escape = false;
-      else if (c == '\\') escape = true;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') {
-      if (++depth > max_depth)
-        return fail(ErrorCode::kLimitExceeded, "", "JSON nested deeper than " + std::to_string(max_depth) +
-                                                       " levels at byte " + std::to_string(i));
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+// One SAX pass before any DOM is built (nlohmann's SAX parser is iterative, so a hostile depth
+// never reaches a recursive parser): nesting deeper than max_depth is kLimitExceeded, and a key
+// repeated in one object is kDuplicateName (nlohmann would keep the last one silently). Locations
+// are glTF-style ("nodes[0].name"). Syntax errors are left to the DOM parse that follows.
+class GltfPrePass {
+ public:
+  explicit GltfPrePass(int max_depth) : max_depth_(max_depth) {}
+  const Status& status() const { return status_; }
+
+  bool null() { return scalar(); }
+  bool boolean(bool) { return scalar(); }
+  bool number_integer(json::number_integer_t) { return scalar(); }
+  bool number_unsigned(json::number_unsigned_t) { return scalar(); }
+  bool number_float(json::number_float_t, const json::string_t&) { return scalar(); }
+  bool string(json::string_t&) { return scalar(); }
+  bool binary(json::binary_t&) { return scalar(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& key) {
+    Frame& top = stack_.back();
+    top.key = key;
+    if (!top.keys.insert(key).second)
+      return fail(ErrorCode::kDuplicateName, value_location(), "duplicate key \"" + key + "\" (JSON keeps only one)");
+    return true;
   }
-  return Status();
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+ private:
+  struct Frame {
+    std::string location;
+    bool array = false;
+    std::size_t next_index = 0;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::string value_location() const {
+    if (stack_.empty()) return "";
+    const Frame& top = stack_.back();
+    if (top.array) return top.location + "[" + std::to_string(top.next_index) + "]";
+    return top.location.empty() ? top.key : top.location + "." + top.key;
+  }
+  bool scalar() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().next_index;
+    return true;
+  }
+  bool open(bool array) {
+    std::string location = value_location();
+    if (stack_.size() + 1 > static_cast<std::size_t>(std::max(max_depth_, 0)))
+      return fail(ErrorCode::kLimitExceeded, std::move(location),
+                  "JSON nested deeper than " + std::to_string(max_depth_) + " levels of arrays and objects");
+    scalar();
+    Frame frame;
+    frame.location = std::move(location);
+    frame.array = array;
+    stack_.push_back(std::move(frame));
+    return true;
+  }
+  bool close() {
+    if (!stack_.empty()) stack_.pop_back();
+    return true;
+  }
+  bool fail(ErrorCode code, std::string location, std::string message) {
+    if (status_.ok()) status_ = Status(code, std::move(location), std::move(message));
+    return false;
+  }
+
+  int max_depth_;
+  std::vector<Frame> stack_;
+  Status status_;
+};
+
+Status check_structure(std::string_view text, int max_depth) {
+  GltfPrePass pre(max_depth);
+  json::sax_parse(text.begin(), text.end(), &pre, nlohmann::detail::input_format_t::json, /*strict=*/true);
+  return pre.status();
 }
 
 bool is_index(const json& v) {
@@ -275,6 +337,99 @@ Status prepass(json* doc, Prepass* out) {
   return Status();
 }
 
+// Buffers and the references into them, checked before tinygltf so each error names its object
+// (tinygltf reports them, if at all, as one unlocated line): byteLength an integer >= 1; the GLB
+// BIN chunk holding buffer 0 (byteLength up to 3 bytes below the padded chunk, spec 4.4.3.3); data:
+// URIs of an allowed media type, base64, decoding to exactly byteLength bytes (checked from the
+// text's length, so a huge declared size never allocates); accessor.bufferView and
+// bufferView.buffer in range.
+std::size_t base64_decoded_size(std::string_view payload, bool* valid) {
+  std::size_t n = payload.size();
+  std::size_t padding = 0;
+  while (n > 0 && payload[n - 1] == '=' && padding < 2) {
+    --n;
+    ++padding;
+  }
+  *valid = n % 4 != 1 && (padding == 0 || (n + padding) % 4 == 0);
+  for (std::size_t i = 0; i < n && *valid; ++i) {
+    const char c = payload[i];
+    *valid = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+  }
+  return n / 4 * 3 + (n % 4 == 2 ? 1 : n % 4 == 3 ? 2 : 0);
+}
+
+Status check_buffers(const json& doc, bool binary, bool has_bin, std::size_t bin_size) {
+  const auto buffers = doc.find("buffers");
+  std::size_t buffer_count = 0;
+  if (buffers != doc.end()) {
+    if (!buffers->is_array()) return fail(ErrorCode::kWrongType, "buffers", "expected an array");
+    buffer_count = buffers->size();
+    for (std::size_t i = 0; i < buffers->size(); ++i) {
+      const json& b = (*buffers)[i];
+      const std::string w = idx("buffers", i);
+      if (!b.is_object()) return fail(ErrorCode::kWrongType, w, "expected an object");
+      const auto length_it = b.find("byteLength");
+      if (length_it == b.end()) return fail(ErrorCode::kMissingField, w + ".byteLength", "missing");
+      if (!length_it->is_number_integer() || (!length_it->is_number_unsigned() && length_it->get<std::int64_t>() < 0))
+        return fail(ErrorCode::kWrongType, w + ".byteLength", "expected a non-negative integer");
+      const std::uint64_t length = length_it->get<std::uint64_t>();
+      const auto uri_it = b.find("uri");
+      if (uri_it == b.end()) {
+        if (!binary || i != 0)
+          return fail(ErrorCode::kMissingField, w + ".uri", "only buffer 0 of a GLB may omit its uri (the BIN chunk)");
+        if (!has_bin) return fail(ErrorCode::kMissingField, w + ".uri", "no uri and the GLB has no BIN chunk");
+        if (length > bin_size || length + 3 < bin_size || length == 0)
+          return fail(ErrorCode::kBadCount, w + ".byteLength",
+                      "byteLength " + std::to_string(length) + " but the BIN chunk has " + std::to_string(bin_size) +
+                          " bytes (it may be at most 3 bytes of padding shorter)");
+        continue;
+      }
+      if (!uri_it->is_string()) return fail(ErrorCode::kWrongType, w + ".uri", "expected a string");
+      if (length == 0) return fail(ErrorCode::kOutOfRange, w + ".byteLength", "must be at least 1");
+      const std::string& uri = uri_it->get_ref<const std::string&>();
+      if (uri.rfind("data:", 0) != 0) continue;  // an external file: the sandbox decides
+      const std::size_t comma = uri.find(',');
+      if (comma == std::string::npos) return fail(ErrorCode::kParseError, w + ".uri", "a data: URI needs a comma before its data");
+      std::string header = uri.substr(5, comma - 5);
+      const bool base64 = header.size() >= 7 && header.compare(header.size() - 7, 7, ";base64") == 0;
+      if (base64) header.resize(header.size() - 7);
+      if (header != "application/octet-stream" && header != "application/gltf-buffer")
+        return fail(ErrorCode::kUnsupported, w + ".uri",
+                    "media type '" + header + "' is not application/octet-stream or application/gltf-buffer");
+      if (!base64) return fail(ErrorCode::kUnsupported, w + ".uri", "only base64 data: URIs are supported");
+      bool valid = false;
+      const std::size_t decoded = base64_decoded_size(std::string_view(uri).substr(comma + 1), &valid);
+      if (!valid) return fail(ErrorCode::kParseError, w + ".uri", "the data is not valid base64");
+      if (decoded != length)
+        return fail(ErrorCode::kBadCount, w + ".byteLength",
+                    "byteLength " + std::to_string(length) + " but the data: URI decodes to " + std::to_string(decoded) +
+                        " bytes");
+    }
+  }
+  std::size_t view_count = 0;
+  if (const auto views = doc.find("bufferViews"); views != doc.end() && views->is_array()) {
+    view_count = views->size();
+    for (std::size_t i = 0; i < views->size(); ++i) {
+      const json& v = (*views)[i];
+      if (v.is_object() && v.contains("buffer") && v["buffer"].is_number_integer() &&
+          v["buffer"].get<std::uint64_t>() >= buffer_count)
+        return fail(ErrorCode::kOutOfRange, idx("bufferViews", i) + ".buffer",
+                    "buffer " + v["buffer"].dump() + " does not exist (" + std::to_string(buffer_count) + " buffers)");
+    }
+  }
+  if (const auto accessors = doc.find("accessors"); accessors != doc.end() && accessors->is_array()) {
+    for (std::size_t i = 0; i < accessors->size(); ++i) {
+      const json& a = (*accessors)[i];
+      if (a.is_object() && a.contains("bufferView") && a["bufferView"].is_number_integer() &&
+          a["bufferView"].get<std::uint64_t>() >= view_count)
+        return fail(ErrorCode::kOutOfRange, idx("accessors", i) + ".bufferView",
+                    "bufferView " + a["bufferView"].dump() + " does not exist (" + std::to_string(view_count) +
+                        " bufferViews)");
+    }
+  }
+  return Status();
+}
+
 // ---------------------------------------------------------------------------------------------
 // GLB container
 
@@ -303,6 +458,10 @@ Status split_glb(std::string_view bytes, std::string_view* json_text, std::strin
   if (read_u32(bytes.data() + 16) != kChunkJson) return fail(ErrorCode::kParseError, "glb", "the first chunk is not JSON");
   if (json_len == 0 || 20 + json_len > bytes.size())
     return fail(ErrorCode::kParseError, "glb", "the JSON chunk's length runs past the end of the file");
+  // Spec 4.4.3: every chunk starts and ends on a 4-byte boundary (padded with spaces or zeros).
+  if (json_len % 4 != 0)
+    return fail(ErrorCode::kParseError, "glb", "the JSON chunk's length " + std::to_string(json_len) +
+                                                   " is not a multiple of 4");
   *json_text = bytes.substr(20, static_cast<std::size_t>(json_len));
   *has_bin = false;
   std::uint64_t pos = 20 + json_len;
@@ -312,6 +471,9 @@ Status split_glb(std::string_view bytes, std::string_view* json_text, std::strin
     if (type == kChunkBin) {
       if (pos + 8 + bin_len > bytes.size())
         return fail(ErrorCode::kParseError, "glb", "the BIN chunk's length runs past the end of the file");
+      if (bin_len % 4 != 0)
+        return fail(ErrorCode::kParseError, "glb", "the BIN chunk's length " + std::to_string(bin_len) +
+                                                       " is not a multiple of 4");
       *bin = bytes.substr(static_cast<std::size_t>(pos + 8), static_cast<std::size_t>(bin_len));
       *has_bin = true;
     }
@@ -989,6 +1151,23 @@ void document_to_app(const GltfReadOptions& options, GltfDocument* doc) {
   }
 }
 
+// An external file over max_external_bytes, located at the buffer or image whose uri names it.
+Status external_limit_error(const json& doc, const Sandbox& box) {
+  for (const char* array : {"buffers", "images"}) {
+    const auto it = doc.find(array);
+    if (it == doc.end() || !it->is_array()) continue;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const json& item = (*it)[i];
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+      const std::string& uri = item["uri"].get_ref<const std::string&>();
+      const std::string& file = box.limit_file;
+      if (!uri.empty() && file.size() >= uri.size() && file.compare(file.size() - uri.size(), uri.size(), uri) == 0)
+        return fail(ErrorCode::kLimitExceeded, idx(array, i) + ".uri", box.limit_error.message());
+    }
+  }
+  return box.limit_error;
+}
+
 Result<GltfDocument> read_gltf_impl(std::string_view bytes, const std::string& base_dir, const GltfReadOptions& options) {
   if (Status s = check_gltf_axes(options.up_axis, options.unit_scale); !s) return s;
   if (bytes.size() > options.max_file_bytes || bytes.size() >= std::numeric_limits<unsigned int>::max())
@@ -999,11 +1178,12 @@ Result<GltfDocument> read_gltf_impl(std::string_view bytes, const std::string& b
   bool has_bin = false;
   if (binary)
     if (Status s = split_glb(bytes, &json_text, &bin, &has_bin); !s) return s;
-  if (Status s = check_depth(json_text, options.max_json_depth); !s) return s;
+  if (Status s = check_structure(json_text, options.max_json_depth); !s) return s;
   json j = json::parse(json_text.begin(), json_text.end(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return fail(ErrorCode::kParseError, "", "the glTF JSON is not well-formed");
   Prepass pre;
   if (Status s = prepass(&j, &pre); !s) return s;
+  if (Status s = check_buffers(j, binary, has_bin, bin.size()); !s) return s;
 
   GltfDocument doc;
   // Required extensions: those that only touch meshes, materials, textures or lights are accepted
@@ -1044,6 +1224,7 @@ Result<GltfDocument> read_gltf_impl(std::string_view bytes, const std::string& b
   } else {
     ok = loader.LoadASCIIFromString(&model, &err, &warn, text.data(), static_cast<unsigned int>(text.size()), dir);
   }
+  if (!box.limit_error.ok()) return external_limit_error(j, box);
   if (!ok || !err.empty())
     return fail(ErrorCode::kParseError, "", "tinygltf: " + (err.empty() ? std::string("load failed") : first_line(err)));
   for (std::size_t pos = 0; pos < warn.size();) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -383,6 +384,9 @@ class Reader {
       }
       if (Status s = validate_rail_against_path(rail, *baked[p]); !s.ok()) return nest(s, pointer);
     }
+    // Follow timing (extension): each target rail exists and follow rails form no cycle.
+    std::vector<std::size_t> follow_order;
+    if (Status s = order_follow_rails(out->rails, &follow_order); !s.ok()) return s;
     return Status();
   }
 
@@ -548,7 +552,8 @@ class Reader {
     std::string mode_name;
     if (Status s = get_string(*mode, child(pointer, "mode"), &mode_name); !s.ok()) return s;
     if (!parse_timing_mode(mode_name, &timing->mode)) {
-      return unknown_value(child(pointer, "mode"), "timing mode", mode_name, "keys, speed, duration or distance-keys");
+      return unknown_value(child(pointer, "mode"), "timing mode", mode_name,
+                           "keys, speed, duration, distance-keys, profile or follow");
     }
     if (const Json* start = find_field(v, "start")) {
       if (Status s = get_number(*start, child(pointer, "start"), &timing->start); !s.ok()) return s;
@@ -576,6 +581,52 @@ class Reader {
         if (!keys) return missing(pointer, "keys");
         if (Status s = read_pairs(*keys, child(pointer, "keys"), &timing->distance_keys); !s.ok()) return s;
         return unknown_fields(v, pointer, {"mode", "start", "keys"});
+      }
+      case TimingMode::kProfile: {
+        // Extension: max_speed and max_acceleration required, max_jerk / max_lateral_acceleration optional.
+        const std::pair<const char*, double*> required[] = {{"max_speed", &timing->max_speed},
+                                                             {"max_acceleration", &timing->max_acceleration}};
+        for (const auto& [name, out] : required) {
+          const Json* limit = find_field(v, name);
+          if (!limit) return missing(pointer, name);
+          if (Status s = get_number(*limit, child(pointer, name), out); !s.ok()) return s;
+        }
+        if (const Json* jerk = find_field(v, "max_jerk")) {
+          if (Status s = get_number(*jerk, child(pointer, "max_jerk"), &timing->max_jerk); !s.ok()) return s;
+          timing->has_max_jerk = true;
+        }
+        if (const Json* lateral = find_field(v, "max_lateral_acceleration")) {
+          const std::string where = child(pointer, "max_lateral_acceleration");
+          if (Status s = get_number(*lateral, where, &timing->max_lateral_acceleration); !s.ok()) return s;
+          timing->has_max_lateral_acceleration = true;
+        }
+        return unknown_fields(v, pointer,
+                              {"mode", "start", "max_speed", "max_acceleration", "max_jerk", "max_lateral_acceleration"});
+      }
+      case TimingMode::kFollow: {
+        // Extension (issue 7): target_rail and smoothing_time required; max_speed, rate, window
+        // optional. The start is the target's: a `start` here is not used (an unknown field).
+        timing->start = 0.0;
+        timing->start_given = false;
+        const Json* target = find_field(v, "target_rail");
+        if (!target) return missing(pointer, "target_rail");
+        if (Status s = get_name(*target, child(pointer, "target_rail"), &timing->target_rail); !s.ok()) return s;
+        const Json* smoothing = find_field(v, "smoothing_time");
+        if (!smoothing) return missing(pointer, "smoothing_time");
+        if (Status s = get_number(*smoothing, child(pointer, "smoothing_time"), &timing->smoothing_time); !s.ok()) {
+          return s;
+        }
+        const std::tuple<const char*, double*, bool*> optional[] = {
+            {"max_speed", &timing->max_speed, &timing->has_max_speed},
+            {"rate", &timing->rate, &timing->has_rate},
+            {"window", &timing->window, &timing->has_window}};
+        for (const auto& [name, out, given] : optional) {
+          const Json* f = find_field(v, name);
+          if (!f) continue;
+          if (Status s = get_number(*f, child(pointer, name), out); !s.ok()) return s;
+          *given = true;
+        }
+        return unknown_fields(v, pointer, {"mode", "target_rail", "smoothing_time", "max_speed", "rate", "window"});
       }
     }
     return Status();
@@ -676,6 +727,48 @@ class Reader {
     return unknown_fields(v, pointer, {"yfov", "znear", "zfar", "yfov_keys"});
   }
 
+  // Markers (extension): [{"name": N, "distance": D} or {"name": N, "key": K}, ...], exactly one
+  // of distance and key; key a non-negative integer (a knot index).
+  Status read_markers(const Json& v, const std::string& pointer, std::vector<RailMarker>* out) {
+    if (Status s = check_array(v, pointer, options_.max_points_per_path, "markers"); !s.ok()) return s;
+    out->reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Json& m = v[i];
+      const std::string item = child(pointer, i);
+      if (Status s = expect_object(m, item); !s.ok()) return s;
+      RailMarker marker;
+      const Json* name = find_field(m, "name");
+      if (!name) return missing(item, "name");
+      if (Status s = get_name(*name, child(item, "name"), &marker.name); !s.ok()) return s;
+      const Json* distance = find_field(m, "distance");
+      const Json* key = find_field(m, "key");
+      if (distance && key) {
+        return Status(ErrorCode::kUnsupported, child(item, "key"), "give either `distance` or `key`, not both");
+      }
+      if (!distance && !key) {
+        return Status(ErrorCode::kMissingField, child(item, "distance"), "a marker needs `distance` or `key`");
+      }
+      if (distance) {
+        if (Status s = get_number(*distance, child(item, "distance"), &marker.distance); !s.ok()) return s;
+      } else {
+        const bool integer = key->is_number_unsigned() || (key->is_number_integer() && key->get<std::int64_t>() >= 0);
+        if (!integer && key->is_number()) {
+          return Status(ErrorCode::kWrongType, child(item, "key"),
+                        "expected a knot index (an integer >= 0), got " + key->dump());
+        }
+        if (!integer) return wrong_type(child(item, "key"), "a knot index (an integer >= 0)", *key);
+        const std::uint64_t k = key->get<std::uint64_t>();
+        if (k > options_.max_points_per_path) {
+          return Status(ErrorCode::kOutOfRange, child(item, "key"), "knot " + std::to_string(k) + " does not exist");
+        }
+        marker.key = static_cast<std::size_t>(k);
+      }
+      if (Status s = unknown_fields(m, item, {"name", "distance", "key"}); !s.ok()) return s;
+      out->push_back(std::move(marker));
+    }
+    return Status();
+  }
+
   Status read_rail(const Json& v, const std::string& pointer, RawRail* rail) {
     if (Status s = expect_object(v, pointer); !s.ok()) return s;
     const Json* name = find_field(v, "name");
@@ -710,7 +803,10 @@ class Reader {
       if (Status s = read_camera(*camera, child(pointer, "camera"), &rail->camera); !s.ok()) return s;
       rail->has_camera = true;
     }
-    return unknown_fields(v, pointer, {"name", "path", "timing", "wrap", "orientation", "roll", "scale", "camera"});
+    if (const Json* markers = find_field(v, "markers")) {
+      if (Status s = read_markers(*markers, child(pointer, "markers"), &rail->markers); !s.ok()) return s;
+    }
+    return unknown_fields(v, pointer, {"name", "path", "timing", "wrap", "orientation", "roll", "scale", "camera", "markers"});
   }
 
   const JsonReadOptions& options_;

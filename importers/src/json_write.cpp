@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <new>
@@ -212,8 +213,32 @@ class Writer {
         (*out)["keys"] = std::move(keys);
         break;
       }
+      case TimingMode::kProfile:
+        if (Status s = put(out, "max_speed", t.max_speed, pointer); !s.ok()) return s;
+        if (Status s = put(out, "max_acceleration", t.max_acceleration, pointer); !s.ok()) return s;
+        if (t.has_max_jerk) {
+          if (Status s = put(out, "max_jerk", t.max_jerk, pointer); !s.ok()) return s;
+        }
+        if (t.has_max_lateral_acceleration) {
+          if (Status s = put(out, "max_lateral_acceleration", t.max_lateral_acceleration, pointer); !s.ok()) return s;
+        }
+        break;
+      case TimingMode::kFollow:  // extension (issue 7): the optional fields only when given
+        if (Status s = put_string(out, "target_rail", t.target_rail, pointer); !s.ok()) return s;
+        if (Status s = put(out, "smoothing_time", t.smoothing_time, pointer); !s.ok()) return s;
+        if (t.has_max_speed) {
+          if (Status s = put(out, "max_speed", t.max_speed, pointer); !s.ok()) return s;
+        }
+        if (t.has_rate) {
+          if (Status s = put(out, "rate", t.rate, pointer); !s.ok()) return s;
+        }
+        if (t.has_window) {
+          if (Status s = put(out, "window", t.window, pointer); !s.ok()) return s;
+        }
+        break;
     }
-    if (t.start_given || !same_bits(t.start, 0.0)) {
+    // A follow timing starts with its target (it has no `start` of its own).
+    if (t.mode != TimingMode::kFollow && (t.start_given || !same_bits(t.start, 0.0))) {
       if (Status s = put(out, "start", t.start, pointer); !s.ok()) return s;
     }
     return Status();
@@ -300,6 +325,23 @@ class Writer {
         camera["yfov_keys"] = std::move(keys);
       }
       (*out)["camera"] = std::move(camera);
+    }
+    if (!r.markers.empty()) {
+      // Markers (extension): a knot marker stays a knot marker (its distance follows the path).
+      Json markers = Json::array();
+      for (std::size_t i = 0; i < r.markers.size(); ++i) {
+        const RailMarker& m = r.markers[i];
+        const std::string marker_pointer = child(child(pointer, "markers"), i);
+        Json marker = Json::object();
+        if (Status s = put_string(&marker, "name", m.name, marker_pointer); !s.ok()) return s;
+        if (m.key) {
+          marker["key"] = static_cast<std::uint64_t>(*m.key);
+        } else if (Status s = put(&marker, "distance", m.distance, marker_pointer); !s.ok()) {
+          return s;
+        }
+        markers.push_back(std::move(marker));
+      }
+      (*out)["markers"] = std::move(markers);
     }
     return Status();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "detail/arc_length_quadrature.hpp"
 
@@ -162,6 +163,21 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
   std::vector<Fit> fits;
   std::vector<std::uint32_t> owners;
   double cumulative = 0.0;
+  // Every segment takes at least one entry, and one segment at most max_subintervals_per_segment,
+  // so checking after each segment keeps the overshoot (and the memory used before refusing) small.
+  const auto refuse = [&](std::size_t entries, std::size_t segments_done) {
+    limit_exceeded_ = true;
+    exceeded_entries_ = entries;
+    exceeded_segments_ = segments_done;
+    starts_.clear();
+    starts_.shrink_to_fit();
+    knot_distances_.assign(1, 0.0);
+    segment_count_ = 0;
+  };
+  if (segments.size() > options.max_table_entries) {
+    refuse(segments.size(), 0);
+    return;
+  }
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const std::size_t before = starts_.size();
     const Hodograph hodograph(segments[i]);
@@ -169,6 +185,13 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
     const glm::dvec3 chord = segments[i].p[3] - segments[i].p[0];
     // The chord is a lower bound of the length that a near-cusp cannot hide from the estimate.
     const double scale = std::max(estimate, norm(chord));
+    if (!std::isfinite(scale) || !std::isfinite(estimate)) {
+      // Speeds overflow (coordinates beyond about 1e150): no length to integrate, and the adaptive
+      // quadrature would bisect to its depth cap everywhere. Refused like an oversized table.
+      refuse(0, i + 1);
+      non_finite_ = true;
+      return;
+    }
     if (!(scale > 0.0)) {
       // A segment that does not move: one empty sub-interval, so lookups land on u = 0.
       starts_.push_back(cumulative);
@@ -183,11 +206,17 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
       b.build_segment(length);
       double s = cumulative;
       for (std::size_t k = before; k < starts_.size(); ++k) {
-        starts_[k] = s;
+        // The sub-intervals' lengths may sum past `length` (near a zero-speed end, by more than
+        // rounding): clamp, so starts never pass the next knot and lookups stay monotone there.
+        starts_[k] = std::min(s, cumulative + length);
         s += lengths[k];
       }
       max_speed_error_ = std::max(max_speed_error_, b.max_error);
       cumulative += length;
+    }
+    if (starts_.size() > options.max_table_entries) {
+      refuse(starts_.size(), i + 1);
+      return;
     }
     owners.resize(starts_.size(), static_cast<std::uint32_t>(i));
     (void)before;
@@ -217,6 +246,23 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
     while (k + 1 < starts_.size() && starts_[k + 1] <= at) ++k;
     buckets_[b] = static_cast<std::uint32_t>(k);
   }
+}
+
+Result<ArcLengthTable> ArcLengthTable::build(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
+  ArcLengthTable table(segments, options);
+  if (table.non_finite_)
+    return Status(ErrorCode::kOutOfRange, "",
+                  "the length of segment " + std::to_string(table.exceeded_segments_ - 1) + " overflows a double");
+  if (table.limit_exceeded_)
+    return Status(ErrorCode::kLimitExceeded, "",
+                  "the arc-length table needs more than " + std::to_string(options.max_table_entries) +
+                      " entries (ArcLengthOptions::max_table_entries): " +
+                      (table.exceeded_segments_ == 0
+                           ? "at least " + std::to_string(segments.size()) + ", one per segment"
+                           : std::to_string(table.exceeded_entries_) + " after " +
+                                 std::to_string(table.exceeded_segments_) + " of " + std::to_string(segments.size()) +
+                                 " segments"));
+  return table;
 }
 
 std::size_t ArcLengthTable::memory_bytes() const noexcept {

@@ -62,7 +62,9 @@ double floor_mod(double x, double period) {
 
 class RailBuilderAccess {
  public:
-  static Result<BakedRail> build(const RawRail& raw, const RawPath& raw_path, const BuildOptions& options) {
+  // `follow_target`: the rail a `follow` timing follows, already built (null for other timings).
+  static Result<BakedRail> build(const RawRail& raw, const RawPath& raw_path, const BuildOptions& options,
+                                 const BakedRail* follow_target = nullptr) {
     Status s = raw.validate();
     if (!s) return s;
     Result<BakedPath> built = build_path(raw_path, options);
@@ -97,6 +99,36 @@ class RailBuilderAccess {
         rail.duration_ = raw.timing.distance_keys.back().first - rail.key_offset_;
         rail.distance_keys_ = MonotoneCubic(raw.timing.distance_keys);
         break;
+      case TimingMode::kProfile: {
+        // The profile needs the baked path (its length; its curvature for a lateral limit).
+        Result<RailProfile> profile = make_rail_profile(raw.timing, path);
+        if (!profile) return profile.status().with_location_prefix("timing/");
+        rail.profile_ = std::move(profile).value();
+        rail.start_ = raw.timing.start;
+        rail.duration_ = rail.profile_.duration();
+        break;
+      }
+      case TimingMode::kFollow: {
+        // Extension (issue 7): an auto-dolly simulated over the target's motion, at the target's
+        // times, so the rail moves exactly while its target does.
+        if (!follow_target) {
+          return Status(ErrorCode::kUnsupported, "timing/target_rail",
+                        "follow timing needs the rail it follows: build the rails together (build_rail_set)");
+        }
+        AutoDollyOptions dolly;
+        dolly.smoothing_time = raw.timing.smoothing_time;
+        if (raw.timing.has_max_speed) dolly.max_speed = raw.timing.max_speed;
+        if (raw.timing.has_window) dolly.tracker.window = raw.timing.window;
+        const BakedRail* target = follow_target;
+        Result<FollowTrack> track = bake_follow_track(
+            path, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
+            raw.timing.rate, dolly);
+        if (!track) return follow_bake_error(track.status());
+        rail.follow_ = std::move(track).value();
+        rail.start_ = target->start_time();
+        rail.duration_ = target->duration();
+        break;
+      }
     }
     rail.rmf_ = RotationMinimizingFrames(path, raw.orientation.up);
     if (raw.orientation.mode == OrientationMode::kKeys) bake_rotation_keys(raw.orientation, path.closed(), &rail);
@@ -115,12 +147,44 @@ class RailBuilderAccess {
       rail.yfov_ = KeyCurve<double>(raw.camera.yfov_keys, period);
       rail.has_yfov_keys_ = true;
     }
+    if (Status m = bake_markers(raw, &rail); !m.ok()) return m;
     return rail;
   }
 
   static void set_target(BakedRail* rail, int index) { rail->target_rail_ = index; }
+  static void set_follow_rail(BakedRail* rail, int index) { rail->follow_rail_ = index; }
 
  private:
+  // bake_follow_track() names its arguments; the rail file names the timing fields.
+  static Status follow_bake_error(const Status& s) {
+    const std::string& at = s.location();
+    const char* field = at == "rate_hz"          ? "timing/rate"
+                        : at == "smoothing_time" ? "timing/smoothing_time"
+                        : at == "max_speed"      ? "timing/max_speed"
+                        : at == "tracker/window" ? "timing/window"
+                                                 : "timing/target_rail";  // start, duration, target
+    return Status(s.code(), field, s.message());
+  }
+
+  // Markers by the wrap mode: a loop rail repeats every L (closed semantics even on an open path:
+  // its end and start are one instant); ping-pong runs over [0, L] and back (open semantics, so a
+  // marker at L fires at the far turn); clamp follows the path.
+  static Status bake_markers(const RawRail& raw, BakedRail* rail) {
+    const BakedPath& path = rail->path_;
+    const double length = path.length();
+    std::vector<Marker> list;
+    list.reserve(raw.markers.size());
+    for (const RailMarker& m : raw.markers) {
+      // Distances may exceed L by the rail-file tolerance (rail_check.cpp); they are at the end.
+      list.push_back(m.key ? marker_at_key(path, *m.key, m.name) : Marker{m.name, std::min(m.distance, length)});
+    }
+    const bool closed = raw.wrap == WrapMode::kLoop || (raw.wrap == WrapMode::kClamp && path.closed());
+    Result<MarkerSet> set = build_markers(length, closed, std::move(list));
+    if (!set) return set.status();
+    rail->markers_ = std::move(set).value();
+    return Status();
+  }
+
   static void bake_rotation_keys(const RailOrientation& o, bool closed, BakedRail* rail) {
     std::vector<glm::dquat>& q = rail->rotations_;
     for (const glm::dquat& r : o.rotations) q.push_back(normalized(r));
@@ -171,6 +235,73 @@ double BakedRail::wrap_time(double time, double* direction) const noexcept {
   return 0.0;
 }
 
+double BakedRail::travel(double time) const noexcept {
+  if (std::isnan(time)) return time;
+  if (timing_mode_ == TimingMode::kFollow) return follow_travel(time);
+  const double T = duration_;
+  const double L = path_.length();
+  auto distance_at = [&](double tau) {
+    // speed * (L / speed) can round below L; the motion's end is the path's end, so that a marker
+    // there fires.
+    if (timing_mode_ == TimingMode::kSpeed && tau >= T) return L;
+    Motion m;
+    m.tau = tau;
+    return place(m, nullptr).distance;
+  };
+  const double t = time - start_;
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return distance_at(wrap_time(time));
+  if (!std::isfinite(t)) return t;
+  // Lap and time into it, decomposed here (not by wrap_time) so that the lap and the time agree
+  // even where t / T rounds across an integer; each lap's travel stays within [lap L, (lap+1) L]
+  // computed as MarkerSet computes marker positions, so travel never steps back at a lap change.
+  double lap = std::floor(t / T);
+  double r = t - lap * T;
+  if (r < 0.0) r = 0.0;
+  if (r >= T) {
+    lap += 1.0;
+    r = 0.0;
+  }
+  const bool back = wrap_ == WrapMode::kPingPong && std::fmod(lap, 2.0) != 0.0;
+  const double d = std::clamp(distance_at(back ? T - r : r), 0.0, L);
+  const double lo = lap * L, hi = (lap + 1.0) * L;
+  return std::clamp(lo + (back ? L - d : d), lo, hi);
+}
+
+double BakedRail::follow_travel(double time) const noexcept {
+  // The follow track's unwrapped distance (laps of a closed path counted, and the dolly may go
+  // backward). Loop: each lap adds the lap's net travel, so travel is continuous where a closed
+  // loop's lap ends where it began; ping-pong: the way back retraces the way out, as a phase
+  // of MarkerSet::crossed_ping_pong (lap L + d out, lap L + L - d back, d the track's distance
+  // clamped to [0, L]), meaningful for a track that runs forward within [0, L].
+  const double T = duration_;
+  const double t = time - start_;
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return follow_.distance(start_ + wrap_time(time));
+  if (!std::isfinite(t)) return t;
+  double lap = std::floor(t / T);
+  double r = t - lap * T;
+  if (r < 0.0) r = 0.0;
+  if (r >= T) {
+    lap += 1.0;
+    r = 0.0;
+  }
+  const double first = follow_.distance(start_), last = follow_.distance(start_ + T);
+  if (wrap_ == WrapMode::kLoop) return lap * (last - first) + follow_.distance(start_ + r);
+  const double L = path_.length();
+  const bool back = std::fmod(lap, 2.0) != 0.0;
+  const double d = std::clamp(follow_.distance(start_ + (back ? T - r : r)), 0.0, L);
+  return lap * L + (back ? L - d : d);
+}
+
+CrossingQuery BakedRail::crossed_travel(double from, double to, MarkerCrossing* out,
+                                        std::size_t capacity) const noexcept {
+  return wrap_ == WrapMode::kPingPong ? markers_.crossed_ping_pong(from, to, out, capacity)
+                                      : markers_.crossed(from, to, out, capacity);
+}
+
+CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept {
+  return crossed_travel(travel(t0), travel(t1), out, capacity);
+}
+
 BakedRail::Motion BakedRail::motion(double time) const noexcept {
   Motion m;
   m.tau = wrap_time(time, &m.direction);
@@ -199,7 +330,8 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
       return p;
     }
     case TimingMode::kSpeed:
-      p.distance = std::min(speed_ * tau, L);
+      // At the end exactly L: speed * (L / speed) can round to one ulp short of it.
+      p.distance = tau >= duration_ ? L : std::min(speed_ * tau, L);
       rate = speed_;
       break;
     case TimingMode::kDuration: {
@@ -211,6 +343,16 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
     case TimingMode::kDistanceKeys:
       p.distance = std::clamp(distance_keys_.value(key_offset_ + tau), 0.0, L);
       rate = distance_keys_.slope(key_offset_ + tau);
+      break;
+    case TimingMode::kProfile:
+      p.distance = std::min(profile_.distance(tau), L);
+      rate = profile_.speed(tau);
+      break;
+    case TimingMode::kFollow:
+      // The track is in rail time; motion time 0 is the target's start. On a closed path the
+      // distance is folded onto [0, L) (travel() keeps the unwrapped one).
+      p.distance = std::clamp(follow_.path_distance(start_ + tau), 0.0, L);
+      rate = follow_.speed(start_ + tau);
       break;
   }
   p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
@@ -377,7 +519,11 @@ void RailSet::sample_all(double time, RailSample* out, std::size_t out_size) con
 Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
                                const BuildOptions& options) {
   RailSet set;
-  for (std::size_t i = 0; i < rails.size(); ++i) {
+  // Follow rails after the rails they follow; built into file order.
+  std::vector<std::size_t> order;
+  if (Status s = order_follow_rails(rails, &order); !s.ok()) return s;
+  std::vector<BakedRail> built(rails.size());
+  for (const std::size_t i : order) {
     const std::string prefix = "/rails/" + std::to_string(i) + "/";
     const RawPath* path = nullptr;
     std::size_t path_index = 0;
@@ -389,10 +535,18 @@ Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vec
     if (!path) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rails[i].path + "'");
     Status path_status = path->validate();
     if (!path_status) return path_status.with_location_prefix("/paths/" + std::to_string(path_index) + "/");
-    Result<BakedRail> rail = build_rail(rails[i], *path, options);
+    int follow = -1;
+    if (rails[i].timing.mode == TimingMode::kFollow) {
+      for (std::size_t j = 0; j < rails.size() && follow < 0; ++j)
+        if (rails[j].name == rails[i].timing.target_rail) follow = static_cast<int>(j);
+    }
+    Result<BakedRail> rail = RailBuilderAccess::build(rails[i], *path, options,
+                                                      follow >= 0 ? &built[static_cast<std::size_t>(follow)] : nullptr);
     if (!rail) return rail.status().with_location_prefix(prefix);
-    set.rails_.push_back(std::move(rail).value());
+    built[i] = std::move(rail).value();
+    RailBuilderAccess::set_follow_rail(&built[i], follow);
   }
+  set.rails_ = std::move(built);
   for (std::size_t i = 0; i < rails.size(); ++i) {
     const std::string& target = rails[i].orientation.target_rail;
     if (rails[i].orientation.mode != OrientationMode::kLookAt || target.empty()) continue;

@@ -20,6 +20,14 @@ bool emit(MarkerCrossing* out, std::size_t capacity, CrossingQuery* q, std::size
   return true;
 }
 
+// True when every lap number up to |from| / L and |to| / L is an exact double with an exact
+// successor (below 2^52): beyond that k + 1 == k, the lap loops below would never end, and one lap
+// cannot be told from the next, so such travel crosses nothing.
+bool laps_exact(double from, double to, double length) noexcept {
+  constexpr double kMaxLaps = 0x1p52;
+  return std::fabs(from) / length < kMaxLaps && std::fabs(to) / length < kMaxLaps;
+}
+
 }  // namespace
 
 const Marker& MarkerSet::marker(std::size_t index) const noexcept {
@@ -86,6 +94,7 @@ CrossingQuery MarkerSet::crossed(double from, double to, MarkerCrossing* out, st
     // Occurrence k of marker m is at the fixed double m + k * L; laps one beyond each end are
     // visited so that rounding of from / L never loses one.
     const double L = length_;
+    if (!laps_exact(from, to, L)) return q;
     if (to > from) {
       const double k_end = std::floor(to / L) + 1.0;
       for (double k = std::floor(from / L) - 1.0; k <= k_end && q.complete; k += 1.0) {
@@ -121,6 +130,7 @@ CrossingQuery MarkerSet::crossed_ping_pong(double from, double to, MarkerCrossin
   q.resume_from = from;
   if (!std::isfinite(from) || !std::isfinite(to) || from == to || sorted_.empty() || !(length_ > 0.0)) return q;
   const double L = length_;
+  if (!laps_exact(from, to, L)) return q;
   const std::size_t n = sorted_.size();
   // Position on lap k (phase in [k L, (k+1) L]); the turns themselves are exactly 0 or L.
   auto position = [&](double s, double k) {

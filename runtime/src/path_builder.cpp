@@ -4,15 +4,35 @@
 #include "pathrail/path_builder.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 
 namespace pathrail {
 
+namespace {
+// Where a segment's trouble is reported: its first point ("points/3"; bezier: 3 per segment).
+std::string segment_location(const RawPath& raw, std::size_t segment) {
+  return "points/" + std::to_string(raw.kind == PathKind::kBezier ? 3 * segment : segment);
+}
+}  // namespace
+
 class PathBuilderAccess {
  public:
-  static BakedPath make(const RawPath& raw, std::vector<BezierSegment> segments, std::vector<double> knots,
-                        glm::dvec3 final_value, const BuildOptions& options) {
+  static Result<BakedPath> make(const RawPath& raw, std::vector<BezierSegment> segments, std::vector<double> knots,
+                                glm::dvec3 final_value, const BuildOptions& options) {
+    // The table is the one part whose size the points alone do not bound (up to
+    // max_subintervals_per_segment per segment), so it is built first and may refuse.
+    Result<ArcLengthTable> arc = ArcLengthTable::build(segments, options.arc_length);
+    if (!arc) return Status(arc.status().code(), "", "path \"" + raw.name + "\": " + arc.status().message());
+    // Control points up to DBL_MAX are finite, but speeds (square roots of sums of squares) overflow
+    // from about 1e154: the length then is not finite and no distance could be located.
+    const std::vector<double>& knot_distances = arc->knot_distances();
+    for (std::size_t k = 1; k < knot_distances.size(); ++k)
+      if (!std::isfinite(knot_distances[k]))
+        return Status(ErrorCode::kOutOfRange, segment_location(raw, k - 1),
+                      "the length of segment " + std::to_string(k - 1) + " overflows a double (coordinates too large)");
     BakedPath path;
     path.name_ = raw.name;
     path.kind_ = raw.kind;
@@ -21,7 +41,7 @@ class PathBuilderAccess {
     path.dimensions_ = raw.dimensions;
     path.final_value_ = final_value;
     // Step segments are constant, so their table is all zero lengths: a step path does not travel.
-    path.arc_ = ArcLengthTable(segments, options.arc_length);
+    path.arc_ = std::move(arc).value();
     path.segments_ = std::move(segments);
     path.knots_ = std::move(knots);
     return path;
@@ -214,7 +234,7 @@ std::vector<BezierSegment> build_step(const RawPath& raw) {
 Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options) {
   Status status = raw.validate();
   if (!status) return status;
-  // From here on nothing can fail.
+  // From here on only the arc-length table's size limit can fail.
   std::vector<BezierSegment> segments;
   switch (raw.kind) {
     case PathKind::kCatmullRom: segments = build_catmull_rom(raw, raw.times.empty() ? raw.alpha : 0.0); break;
@@ -223,6 +243,24 @@ Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options) {
     case PathKind::kBSpline: segments = build_bspline(raw); break;
     case PathKind::kLinear: segments = build_linear(raw); break;
     case PathKind::kStep: segments = build_step(raw); break;
+  }
+  // Finite inputs can still overflow while baking: differences of coordinates near DBL_MAX, knot
+  // spacings or tangents of huge magnitude, tangents per second over a denormal time step. Refuse
+  // those (naming the segment's first point) instead of baking infinities into a NaN table.
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    for (const glm::dvec3& p : segments[i].p)
+      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
+        return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
+                      "segment " + std::to_string(i) + " overflows a double while baking (coordinates, tangents or "
+                      "tension too large, or a time step too small)");
+    // Speeds are square roots of sums of squares of 3 x these differences: beyond 1e150 they overflow.
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 d = segments[i].p[k + 1] - segments[i].p[k];
+      if (!(std::fabs(d.x) <= 1e150 && std::fabs(d.y) <= 1e150 && std::fabs(d.z) <= 1e150))
+        return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
+                      "the length of segment " + std::to_string(i) +
+                          " overflows a double (control points more than 1e150 apart)");
+    }
   }
   glm::dvec3 final_value = raw.points.back();
   if (raw.closed) final_value = raw.points.front();

@@ -99,6 +99,70 @@ Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
   if (rail.has_camera) {
     if (Status s = check_key_distances(rail.camera.yfov_keys, "camera/yfov_keys", length); !s.ok()) return s;
   }
+  // Markers (extension): at a knot that exists, or at a distance within [0, L]; none where the
+  // motion repeats with period 0 (a closed path, or a loop rail, of zero length).
+  for (std::size_t i = 0; i < rail.markers.size(); ++i) {
+    const RailMarker& m = rail.markers[i];
+    const std::string where = "markers/" + std::to_string(i);
+    if ((path.closed() || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
+      return Status(ErrorCode::kUnsupported, where, "markers on a closed path or loop rail of zero length");
+    }
+    if (m.key) {
+      const std::size_t last = path.cumulative_lengths().size() - 1;
+      if (*m.key > last) {
+        return Status(ErrorCode::kOutOfRange, where + "/key",
+                      "knot " + std::to_string(*m.key) + " does not exist (the path's knots are 0 .. " +
+                          std::to_string(last) + ")");
+      }
+    } else if (!within_length(m.distance, length)) {
+      return distance_out_of_range(where + "/distance", m.distance, length);
+    }
+  }
+  return Status();
+}
+
+Status order_follow_rails(const std::vector<RawRail>& rails, std::vector<std::size_t>* order) {
+  // Each rail has at most one follow edge, so a depth-first walk along the chain places the
+  // targets first; a rail met again while its chain is being walked closes a cycle.
+  const std::size_t n = rails.size();
+  enum class Mark { kNew, kWalking, kPlaced };
+  std::vector<Mark> mark(n, Mark::kNew);
+  auto location = [](std::size_t i) { return "/rails/" + std::to_string(i) + "/timing/target_rail"; };
+  auto target_of = [&](std::size_t i, std::size_t* target) -> Status {
+    const std::string& name = rails[i].timing.target_rail;
+    if (name.empty()) return Status(ErrorCode::kMissingField, location(i), "follow timing needs `target_rail`");
+    for (std::size_t j = 0; j < n; ++j) {
+      if (rails[j].name != name) continue;
+      if (j == i) return Status(ErrorCode::kUnresolvedName, location(i), "rail \"" + name + "\" cannot follow itself");
+      *target = j;
+      return Status();
+    }
+    return Status(ErrorCode::kUnresolvedName, location(i), "no rail named \"" + name + "\" to follow");
+  };
+  order->clear();
+  order->reserve(n);
+  std::vector<std::size_t> chain;
+  for (std::size_t first = 0; first < n; ++first) {
+    chain.clear();
+    std::size_t i = first;
+    while (mark[i] == Mark::kNew) {
+      mark[i] = Mark::kWalking;
+      chain.push_back(i);
+      if (rails[i].timing.mode != TimingMode::kFollow) break;
+      std::size_t target = 0;
+      if (Status s = target_of(i, &target); !s.ok()) return s;
+      if (mark[target] == Mark::kWalking) {
+        return Status(ErrorCode::kUnsupported, location(i),
+                      "follow rails form a cycle: \"" + rails[i].name + "\" follows \"" + rails[target].name +
+                          "\", which (through its target rails) follows \"" + rails[i].name + "\"");
+      }
+      i = target;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      mark[*it] = Mark::kPlaced;
+      order->push_back(*it);
+    }
+  }
   return Status();
 }
 

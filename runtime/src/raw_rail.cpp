@@ -71,12 +71,15 @@ const char* timing_mode_name(TimingMode mode) noexcept {
     case TimingMode::kSpeed: return "speed";
     case TimingMode::kDuration: return "duration";
     case TimingMode::kDistanceKeys: return "distance-keys";
+    case TimingMode::kProfile: return "profile";
+    case TimingMode::kFollow: return "follow";
   }
   return "keys";
 }
 
 bool parse_timing_mode(const std::string& name, TimingMode* out) noexcept {
-  for (TimingMode m : {TimingMode::kKeys, TimingMode::kSpeed, TimingMode::kDuration, TimingMode::kDistanceKeys}) {
+  for (TimingMode m : {TimingMode::kKeys, TimingMode::kSpeed, TimingMode::kDuration, TimingMode::kDistanceKeys,
+                       TimingMode::kProfile, TimingMode::kFollow}) {
     if (name == timing_mode_name(m)) {
       *out = m;
       return true;
@@ -259,6 +262,75 @@ Status RawRail::validate() const {
       }
       break;
     }
+    case TimingMode::kProfile: {
+      // Each limit given must be finite and positive; the optional two cannot be combined.
+      struct Limit {
+        const char* location;
+        const char* what;
+        bool given;
+        double value;
+      };
+      const Limit limits[] = {
+          {"timing/max_speed", "max_speed", true, timing.max_speed},
+          {"timing/max_acceleration", "max_acceleration", true, timing.max_acceleration},
+          {"timing/max_jerk", "max_jerk", timing.has_max_jerk, timing.max_jerk},
+          {"timing/max_lateral_acceleration", "max_lateral_acceleration", timing.has_max_lateral_acceleration,
+           timing.max_lateral_acceleration},
+      };
+      for (const Limit& l : limits) {
+        if (!l.given) continue;
+        if (!std::isfinite(l.value)) return Status(ErrorCode::kNotFinite, l.location, std::string(l.what) + " must be finite");
+        if (!(l.value > 0.0)) {
+          return Status(ErrorCode::kOutOfRange, l.location,
+                        std::string(l.what) + " must be > 0, got " + number_text(l.value));
+        }
+      }
+      if (timing.has_max_jerk && timing.has_max_lateral_acceleration) {
+        return Status(ErrorCode::kUnsupported, "timing/max_jerk",
+                      "max_jerk cannot be combined with max_lateral_acceleration (the curvature-limited "
+                      "profile is acceleration-limited)");
+      }
+      break;
+    }
+    case TimingMode::kFollow: {
+      // Extension (issue 7): the auto-dolly's options; whether target_rail names another rail (and
+      // forms no follow cycle) needs the other rails: order_follow_rails() in rail_check.hpp.
+      if (timing.target_rail.empty()) {
+        return Status(ErrorCode::kMissingField, "timing/target_rail", "follow timing needs `target_rail`");
+      }
+      if (timing.target_rail == name) {
+        return Status(ErrorCode::kUnresolvedName, "timing/target_rail", "rail \"" + name + "\" cannot follow itself");
+      }
+      if (!std::isfinite(timing.smoothing_time)) {
+        return Status(ErrorCode::kNotFinite, "timing/smoothing_time", "smoothing_time must be finite");
+      }
+      if (!(timing.smoothing_time >= 0.0)) {
+        return Status(ErrorCode::kOutOfRange, "timing/smoothing_time",
+                      "smoothing_time must be >= 0, got " + number_text(timing.smoothing_time));
+      }
+      struct Positive {
+        const char* location;
+        const char* what;
+        bool given;
+        double value;
+        bool zero_allowed;
+      };
+      const Positive options[] = {
+          {"timing/max_speed", "max_speed", timing.has_max_speed, timing.max_speed, false},
+          {"timing/rate", "rate", timing.has_rate, timing.rate, false},
+          {"timing/window", "window", timing.has_window, timing.window, true},
+      };
+      for (const Positive& o : options) {
+        if (!o.given) continue;
+        if (!std::isfinite(o.value)) return Status(ErrorCode::kNotFinite, o.location, std::string(o.what) + " must be finite");
+        if (!(o.zero_allowed ? o.value >= 0.0 : o.value > 0.0)) {
+          return Status(ErrorCode::kOutOfRange, o.location,
+                        std::string(o.what) + (o.zero_allowed ? " must be >= 0, got " : " must be > 0, got ") +
+                            number_text(o.value));
+        }
+      }
+      break;
+    }
   }
 
   // Orientation.
@@ -353,6 +425,25 @@ Status RawRail::validate() const {
         return Status(ErrorCode::kOutOfRange, index_location("camera/yfov_keys", i, 1),
                       "yfov must be in (0, pi) radians, got " + number_text(v));
       }
+    }
+  }
+  // Markers (extension): named, at a finite distance >= 0 or at a knot (checked against the path
+  // in rail_check.cpp).
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const RailMarker& m = markers[i];
+    const std::string where = index_location("markers", i);
+    if (m.name.empty()) return Status(ErrorCode::kMissingField, where + "/name", "a marker needs a non-empty name");
+    // Names appear unquoted in `sample --crossings` CSV (DESIGN §7: no quoting).
+    for (const char c : m.name) {
+      if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+        return Status(ErrorCode::kOutOfRange, where + "/name",
+                      "a marker name may not contain commas, quotes or control characters");
+      }
+    }
+    if (m.key) continue;
+    if (!std::isfinite(m.distance)) return Status(ErrorCode::kNotFinite, where + "/distance", "distance must be finite");
+    if (!(m.distance >= 0.0)) {
+      return Status(ErrorCode::kOutOfRange, where + "/distance", "distance " + number_text(m.distance) + " is negative");
     }
   }
   return Status();

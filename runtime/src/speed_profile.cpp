@@ -23,12 +23,10 @@ Result<TrapezoidProfile> make_trapezoid(double length, double max_speed, double 
   if (2.0 * full_ramp <= length) {  // trapezoid: ramp, cruise, ramp
     p.peak_ = max_speed;
     p.ramp_ = max_speed / max_acceleration;
-    p.ramp_len_ = full_ramp;
     p.duration_ = 2.0 * p.ramp_ + (length - 2.0 * full_ramp) / max_speed;
   } else {  // triangle: never reaches max_speed
     p.peak_ = std::min(std::sqrt(max_acceleration * length), max_speed);
     p.ramp_ = p.peak_ / max_acceleration;
-    p.ramp_len_ = 0.5 * length;
     p.duration_ = 2.0 * p.ramp_;
   }
   return p;

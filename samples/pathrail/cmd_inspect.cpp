@@ -9,6 +9,7 @@
 #include "pathrail/continuity.hpp"
 #include "pathrail/path_builder.hpp"
 #include "rail_support.hpp"
+#include "sample_table.hpp"
 
 namespace pathrail::cli {
 
@@ -33,6 +34,17 @@ std::string describe_timing(const RailTiming& t) {
     case TimingMode::kDuration: s += " " + format_number(t.duration) + " s, ease " + (t.ease.name.empty() ? "cubic-bezier" : t.ease.name); break;
     case TimingMode::kDistanceKeys: s += " (" + std::to_string(t.distance_keys.size()) + " keys)"; break;
     case TimingMode::kKeys: break;
+    case TimingMode::kProfile:  // speed-profile extension (H1): its limits; the duration is printed per rail
+      s += " max speed " + format_number(t.max_speed) + " units/s, max acceleration " + format_number(t.max_acceleration);
+      if (t.has_max_jerk) s += ", max jerk " + format_number(t.max_jerk);
+      if (t.has_max_lateral_acceleration) s += ", max lateral acceleration " + format_number(t.max_lateral_acceleration);
+      break;
+    case TimingMode::kFollow:  // auto-dolly extension (H7): what it follows and how it is smoothed
+      s += " rail \"" + t.target_rail + "\", smoothing " + format_number(t.smoothing_time) + " s";
+      if (t.has_max_speed) s += ", max speed " + format_number(t.max_speed) + " units/s";
+      s += ", " + format_number(t.rate) + " Hz";
+      if (t.has_window) s += ", window " + format_number(t.window);
+      break;
   }
   if (t.start != 0.0) s += ", start " + format_number(t.start) + " s";
   return s;
@@ -79,6 +91,12 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
     const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
     std::printf("  motion from %s s for %s s (path length %s)\n", format_number(baked.start_time()).c_str(),
                 format_number(baked.duration()).c_str(), format_number(baked.path().length()).c_str());
+    for (std::size_t i = 0; i < r.markers.size(); ++i) {
+      const RailMarker& m = r.markers[i];
+      const std::string key = m.key ? "key " + std::to_string(*m.key) + ", " : std::string();
+      std::printf("  marker %zu \"%s\": %sdistance %s\n", i, m.name.c_str(), key.c_str(),
+                  format_number(marker_distance(baked, m)).c_str());
+    }
     const std::vector<std::string> unsampled = unsampled_rail_fields(r);
     if (!unsampled.empty()) {
       std::string list;
@@ -130,6 +148,13 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, c
     const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
     j.key("start").value(baked.start_time()).key("duration").value(baked.duration());
     j.key("roll_keys").value(r.roll.size()).key("scale_keys").value(r.scale.size()).key("camera").value(r.has_camera);
+    j.key("markers").begin_array();
+    for (const RailMarker& m : r.markers) {
+      j.begin_object().key("name").value(m.name).key("distance").value(marker_distance(baked, m));
+      if (m.key) j.key("key").value(*m.key);
+      j.end_object();
+    }
+    j.end_array();
     j.key("unsampled").begin_array();
     for (const std::string& f : unsampled_rail_fields(r)) j.value(f);
     j.end_array().end_object();

@@ -1,5 +1,5 @@
 // pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]
-//                 [--format csv|json] [--velocity] [-o OUT]
+//                 [--format csv|json] [--velocity | --crossings] [-o OUT]
 #include <cmath>
 #include <string>
 
@@ -13,7 +13,7 @@ namespace pathrail::cli {
 
 int run_sample(const Argv& argv) {
   const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o", "--up", "--unit-scale"},
-                  {"--velocity"});
+                  {"--velocity", "--crossings"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   if (args.has("--frames") && args.has("--duration")) usage_error("give --frames or --duration, not both");
   const std::string format = args.value("--format").value_or("csv");
@@ -38,7 +38,11 @@ int run_sample(const Argv& argv) {
   if (auto v = args.value("--frames")) frames = parse_count(*v, "--frames");
 
   const std::string& filename = args.positional()[0];
-  if (is_gltf_filename(filename)) return sample_gltf(args, filename, fps, start, frames, duration, format);
+  if (args.has("--crossings") && args.has("--velocity")) usage_error("give --crossings or --velocity, not both");
+  if (is_gltf_filename(filename)) {
+    if (args.has("--crossings")) usage_error("--crossings is for rail files (glTF has no markers)");
+    return sample_gltf(args, filename, fps, start, frames, duration, format);
+  }
   for (const char* flag : {"--animation", "--up", "--unit-scale"})
     if (args.has(flag)) usage_error(std::string(flag) + " is for glTF files (.glb, .gltf)");
   const RailFile file = load_rail_file(filename);
@@ -49,6 +53,12 @@ int run_sample(const Argv& argv) {
   const BakedRail& rail = set->rails()[static_cast<std::size_t>(index)];
 
   const double t0 = start.value_or(rail.start_time());
+  if (args.has("--crossings")) {
+    // Marker crossings instead of the frames (an extension), over the same frames.
+    const std::vector<CrossingRow> rows = crossing_rows(rail, chosen, fps, t0, frames, duration);
+    emit(args.value("-o"), format == "csv" ? crossings_to_csv(rows) : crossings_to_json(rows));
+    return kExitOk;
+  }
   const Table table = sample_table(set.value(), static_cast<std::size_t>(index), fps, t0, frames, duration, args.has("--velocity"));
   emit(args.value("-o"), format == "csv" ? table.to_csv() : table.to_json());
   return kExitOk;

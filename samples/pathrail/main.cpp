@@ -14,7 +14,8 @@ const std::vector<Verb>& verbs() {
       {"inspect", "kinds, segments, lengths, continuity at every join",
        "pathrail inspect FILE [--json] [--tol T]\n"
        "  Prints each path's kind, segment count, parameter span and length per segment, and the\n"
-       "  continuity (C^k, G^k with the numbers behind them) at every join; each rail's settings.\n"
+       "  continuity (C^k, G^k with the numbers behind them) at every join; each rail's settings\n"
+       "  and its markers (name, key when given, distance along the path).\n"
        "  --json   machine-readable output\n"
        "  --tol T  relative tolerance of the continuity test (default 1e-9)\n",
        run_inspect},
@@ -46,13 +47,20 @@ const std::vector<Verb>& verbs() {
       {"eval", "evaluate a path at parameters, times or distances",
        "pathrail eval FILE [--path NAME] (--param P,... | --time T,... | --distance D,...)\n"
        "               [--derivatives] [--exact] [--format csv|json] [-o OUT]\n"
+       "pathrail eval FILE [--path NAME] --nearest X,Y,Z[,X,Y,Z...] [--ambiguity T] [--format csv|json]\n"
+       "               [-o OUT]\n"
        "  --param     global parameter: segment i covers [i, i+1]; outside [0, n] is bad input on\n"
        "              an open path and wraps on a closed one\n"
        "  --time      the path's own time (its times, or the global parameter), held at the ends\n"
        "  --distance  world units along the path; outside [0, length] is bad input on an open\n"
        "              path and wraps on a closed one; derivatives are the unit tangent and the\n"
        "              curvature vector; --exact refines the table by a Newton step (~1e-9)\n"
-       "  columns: param|time|distance, px,py,pz [, dx,dy,dz, ddx,ddy,ddz with --derivatives]\n",
+       "  columns: param|time|distance, px,py,pz [, dx,dy,dz, ddx,ddy,ddz with --derivatives]\n"
+       "  --nearest   the closest point of the path to each point (global and exact): columns\n"
+       "              qx,qy,qz (the point), distance (along the path), segment, u, px,py,pz (the\n"
+       "              closest point), separation (from the point to it), ambiguous (1 when several\n"
+       "              distinct minima are within T of the best: the center of a circle), minima\n"
+       "              (how many); --ambiguity T in world units (default 1e-3 of the path length)\n",
        run_eval},
       {"flatten", "turn every path into a polyline within a tolerance (adaptive)",
        "pathrail flatten FILE --tolerance T [--max-length L] [--max-depth D] [--stats] [-o OUT]\n"
@@ -84,13 +92,18 @@ const std::vector<Verb>& verbs() {
        run_subdivide},
       {"sample", "sample a rail frame by frame: time, distance, transform, camera",
        "pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]\n"
-       "                [--format csv|json] [--velocity] [-o OUT]\n"
+       "                [--format csv|json] [--velocity | --crossings] [-o OUT]\n"
        "  Frame k is at time start + k / fps. --frames N gives k = 0 .. N-1; --duration S gives\n"
        "  k = 0 .. floor(S fps + 1e-9); neither gives the rail's whole duration that way.\n"
        "  --start defaults to when the rail's motion begins (timing start; for keys timing the\n"
        "  path's first time plus start).\n"
        "  columns: frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz [,yfov with a camera]\n"
        "           [,vx,vy,vz,wx,wy,wz with --velocity: world units/s and rad/s]\n"
+       "  --crossings  instead of the frames, the rail's marker crossings over the same frames:\n"
+       "           columns frame,time,marker,name,direction,distance. A marker the rail arrives\n"
+       "           at between frame k-1 and frame k (or exactly at frame k) is reported at frame k,\n"
+       "           in travel order; frame 0 reports none. direction is 1 forward, -1 backward;\n"
+       "           distance is the marker's along the path; marker its index in the rail's list.\n"
        "pathrail sample FILE.glb|FILE.gltf [--animation NAME|INDEX] [--fps 60] [--start S]\n"
        "                [--frames N | --duration S] [--format csv|json] [--up y|z] [--unit-scale S]\n"
        "                [-o OUT]\n"

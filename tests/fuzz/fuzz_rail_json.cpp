@@ -33,15 +33,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pathrail::Result<std::string> rewritten = pathrail::write_rail_json(again.value());
   check(rewritten.ok() && rewritten.value() == written.value());
 
-  // Every path converts to Bézier, and that converts back to the same segments.
+  // Every path converts to Bézier, and that converts back to the same segments. A valid file may
+  // still be refused while baking, only as build_path documents it: kOutOfRange where finite
+  // numbers overflow (coordinates near 1e150 and beyond), kLimitExceeded for the table's size.
+  bool every_path_builds = true;
   for (const pathrail::RawPath& raw : file->paths) {
     pathrail::Result<pathrail::BakedPath> path = pathrail::build_path(raw);
-    check(path.ok());
+    if (!path) {
+      check(path.status().code() == pathrail::ErrorCode::kOutOfRange ||
+            path.status().code() == pathrail::ErrorCode::kLimitExceeded);
+      every_path_builds = false;
+      continue;
+    }
     pathrail::Result<pathrail::BakedPath> bezier = pathrail::build_path(pathrail::to_bezier_path(path.value()));
     check(bezier.ok() && bezier->segment_count() == path->segment_count());
   }
 
   pathrail::Result<pathrail::RailSet> set = pathrail::build_rail_set(file->paths, file->rails);
+  if (!every_path_builds) return 0;
   check(set.ok());
   double extra = 0.0;
   if (size >= sizeof(double)) std::memcpy(&extra, data + size - sizeof(double), sizeof(double));

@@ -85,6 +85,21 @@ void compare_rail(Diff& d, const std::string& w, const RawRail& a, const RawRail
   for (std::size_t i = 0; i < 4; ++i) d.num(w + ".timing.ease.bezier[" + std::to_string(i) + "]", ta.ease.bezier[i], tb.ease.bezier[i]);
   d.same(w + ".timing.ease.name", ta.ease.name, tb.ease.name);
   d.pairs(w + ".timing.distance_keys", ta.distance_keys, tb.distance_keys);
+  // Profile timing (extension).
+  d.num(w + ".timing.max_speed", ta.max_speed, tb.max_speed);
+  d.num(w + ".timing.max_acceleration", ta.max_acceleration, tb.max_acceleration);
+  d.same(w + ".timing.has_max_jerk", ta.has_max_jerk, tb.has_max_jerk);
+  d.num(w + ".timing.max_jerk", ta.max_jerk, tb.max_jerk);
+  d.same(w + ".timing.has_max_lateral_acceleration", ta.has_max_lateral_acceleration, tb.has_max_lateral_acceleration);
+  d.num(w + ".timing.max_lateral_acceleration", ta.max_lateral_acceleration, tb.max_lateral_acceleration);
+  // Follow timing (extension).
+  d.same(w + ".timing.target_rail", ta.target_rail, tb.target_rail);
+  d.num(w + ".timing.smoothing_time", ta.smoothing_time, tb.smoothing_time);
+  d.same(w + ".timing.has_max_speed", ta.has_max_speed, tb.has_max_speed);
+  d.same(w + ".timing.has_rate", ta.has_rate, tb.has_rate);
+  d.num(w + ".timing.rate", ta.rate, tb.rate);
+  d.same(w + ".timing.has_window", ta.has_window, tb.has_window);
+  d.num(w + ".timing.window", ta.window, tb.window);
   d.num(w + ".timing.start", ta.start, tb.start);
   d.same(w + ".timing.start_given", ta.start_given, tb.start_given);
   d.same(w + ".wrap", a.wrap, b.wrap);
@@ -230,7 +245,9 @@ RawRail random_rail(Random& rng, const std::string& name, const std::string& pat
   r.path = path_name;
   const double length = path.length();
   const bool step = path.kind() == PathKind::kStep;
-  const int mode = step ? 0 : uniform_int(rng, 0, 3);
+  // Follow only toward a later name, so two rails never follow each other (a cycle).
+  const bool may_follow = !other_rail.empty() && name < other_rail;
+  const int mode = step ? 0 : uniform_int(rng, 0, may_follow ? 5 : 4);
   r.timing.mode = static_cast<TimingMode>(mode);
   switch (r.timing.mode) {
     case TimingMode::kKeys: break;
@@ -258,8 +275,39 @@ RawRail random_rail(Random& rng, const std::string& name, const std::string& pat
       }
       break;
     }
+    case TimingMode::kProfile: {
+      r.timing.max_speed = uniform(rng, 0.01, 100.0);
+      r.timing.max_acceleration = uniform(rng, 0.01, 100.0);
+      const int extra = uniform_int(rng, 0, 2);  // none, max_jerk, or max_lateral_acceleration (not both)
+      if (extra == 1) {
+        r.timing.has_max_jerk = true;
+        r.timing.max_jerk = uniform(rng, 0.01, 1000.0);
+      } else if (extra == 2) {
+        r.timing.has_max_lateral_acceleration = true;
+        r.timing.max_lateral_acceleration = uniform(rng, 0.01, 100.0);
+      }
+      break;
+    }
+    case TimingMode::kFollow: {
+      r.timing.target_rail = other_rail;
+      r.timing.smoothing_time = uniform_int(rng, 0, 4) == 0 ? 0.0 : uniform(rng, 0.0, 3.0);
+      if (uniform_int(rng, 0, 1)) {
+        r.timing.has_max_speed = true;
+        r.timing.max_speed = uniform(rng, 0.01, 100.0);
+      }
+      if (uniform_int(rng, 0, 1)) {
+        r.timing.has_rate = true;
+        r.timing.rate = uniform(rng, 1.0, 1000.0);
+      }
+      if (uniform_int(rng, 0, 1)) {
+        r.timing.has_window = true;
+        r.timing.window = uniform_int(rng, 0, 3) == 0 ? 0.0 : uniform(rng, 0.0, 50.0);
+      }
+      break;
+    }
   }
-  if (uniform_int(rng, 0, 2) == 0) {
+  // A follow timing has no start of its own (the reader ignores one).
+  if (r.timing.mode != TimingMode::kFollow && uniform_int(rng, 0, 2) == 0) {
     r.timing.start = uniform(rng, -10, 10);
     r.timing.start_given = true;
   }

@@ -42,7 +42,9 @@ std::string line_path(const std::string& name = "line");
 /// write(read(write(file))) == write(file). Returns the written text.
 std::string check_round_trip(const pathrail::RailFile& file);
 
-/// A random rail valid for `path` (name `name`, following `path_name`), every field exercised.
+/// A random rail valid for `path` (name `name`, following `path_name`), every field exercised and
+/// every timing mode; `follow` timing (targeting other_rail) only when name < other_rail, so two
+/// random rails never follow each other.
 pathrail::RawRail random_rail(Random& rng, const std::string& name, const std::string& path_name,
                               const pathrail::BakedPath& path, const std::string& other_rail);
 

@@ -164,9 +164,13 @@ Status check_gltf_axes(GltfUpAxis up_axis, double unit_scale);
 /// Limits and policy of the loader. Every limit is inclusive and exceeding one is kLimitExceeded.
 struct GltfReadOptions {
   std::size_t max_file_bytes = std::size_t{64} << 20;      ///< The .gltf/.glb itself (fstat'ed first).
-  std::size_t max_external_bytes = std::size_t{64} << 20;  ///< Each external buffer or image file.
+  /// Each external buffer or image file (fstat'ed first); over it: kLimitExceeded at "buffers[i].uri".
+  std::size_t max_external_bytes = std::size_t{64} << 20;
   bool allow_external_files = true;  ///< false: only data: URIs and the GLB chunk are used.
-  int max_json_depth = 64;           ///< Nesting of arrays and objects in the JSON.
+  /// Nesting of arrays and objects in the JSON (the top-level object is 1), checked by an iterative
+  /// SAX pass before any DOM exists; over it: kLimitExceeded at the container ("extras[0][0]"). The
+  /// same pass makes a key repeated in one object kDuplicateName at that key.
+  int max_json_depth = 64;
   std::size_t max_keys = 1000000;    ///< Keys of one sampler.
   /// Up axis of the application: kZUp converts glTF's Y-up data to Z-up on import (gltf_to_app on
   /// every translation, rotation and scale value and tangent, and on node rest transforms).

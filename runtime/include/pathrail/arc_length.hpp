@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pathrail/bezier.hpp"
+#include "pathrail/status.hpp"
 
 namespace pathrail {
 
@@ -27,6 +28,10 @@ struct ArcLengthOptions {
   /// Cap on sub-intervals per segment (a power of two; default 1024); where it binds, the achieved
   /// error is reported instead of the tolerance.
   int max_subintervals_per_segment = 1024;
+  /// Cap on the whole table: sub-intervals over all segments (each about 76 bytes with its bucket;
+  /// default 2^22 = 4,194,304, about 320 MB). Inclusive; a path that needs more is refused with
+  /// kLimitExceeded (build()) rather than degraded, since each segment keeps its own cap above.
+  std::size_t max_table_entries = std::size_t{1} << 22;
 };
 
 /// A caller-held hint for sequential lookups: keeps the last sub-interval. One per camera/thread;
@@ -39,8 +44,18 @@ class ArcLengthTable {
  public:
   ArcLengthTable() = default;
   /// Builds the table for these segments (all of them treated as moving curves; constant segments
-  /// get zero length). Cannot fail.
+  /// get zero length). When it would need more than options.max_table_entries sub-intervals it
+  /// stops early and is left empty (length() 0, every lookup at segment 0, u = 0) with
+  /// limit_exceeded() true; build() turns that into an error. So does a segment whose length is
+  /// not finite.
   ArcLengthTable(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options);
+  /// The same, but a table over options.max_table_entries is kLimitExceeded (empty location; the
+  /// message gives the limit and how far the build got) instead of an empty table, and a segment
+  /// whose speed overflows a double (coordinates beyond about 1e150) is kOutOfRange.
+  static Result<ArcLengthTable> build(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options);
+
+  /// True when the constructor stopped at options.max_table_entries (the table is then empty).
+  bool limit_exceeded() const noexcept { return limit_exceeded_; }
 
   /// Total length in world units.
   double length() const noexcept { return total_; }
@@ -82,6 +97,9 @@ class ArcLengthTable {
   double total_ = 0.0;
   double max_speed_error_ = 0.0;
   std::size_t segment_count_ = 0;
+  bool limit_exceeded_ = false;
+  bool non_finite_ = false;  // a segment's speed overflows (then limit_exceeded_ too: the table is empty)
+  std::size_t exceeded_entries_ = 0, exceeded_segments_ = 0;  // how far a refused build got, for build()'s message
 };
 
 }  // namespace pathrail

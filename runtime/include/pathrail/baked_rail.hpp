@@ -11,10 +11,13 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "pathrail/auto_dolly.hpp"
 #include "pathrail/baked_path.hpp"
 #include "pathrail/curves_1d.hpp"
 #include "pathrail/frames.hpp"
+#include "pathrail/markers.hpp"
 #include "pathrail/path_builder.hpp"
+#include "pathrail/rail_profile.hpp"
 #include "pathrail/raw_rail.hpp"
 #include "pathrail/status.hpp"
 #include "pathrail/transform.hpp"
@@ -52,11 +55,38 @@ class BakedRail {
   double duration() const noexcept { return duration_; }
   /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.
   int target_rail_index() const noexcept { return target_rail_; }
+  /// Follow timing (extension): the baked auto-dolly track (time -> unwrapped distance along this
+  /// rail's path) and the index of the rail it follows within its set; an empty track and -1 for
+  /// other timings.
+  const FollowTrack& follow_track() const noexcept { return follow_; }
+  int follow_rail_index() const noexcept { return follow_rail_; }
 
   /// Rail time -> motion time in [0, duration()] by the wrap mode (clamp, loop: floor-modulo,
   /// ping-pong: period 2T); *direction is +1, or -1 on ping-pong's way back. NaN gives 0;
   /// infinite times clamp (clamp) or give 0 (loop, ping-pong).
   double wrap_time(double time, double* direction = nullptr) const noexcept;
+
+  /// The rail's markers (rail-file `markers`), built on its path: knot markers at their knot's
+  /// distance. The set is closed (repeating every L, L stored as the seam 0) on a loop rail, even
+  /// on an open path (its end and start are one instant), and on a clamp rail of a closed path;
+  /// open on a ping-pong rail (a marker at L stays there: the far turn).
+  const MarkerSet& markers() const noexcept { return markers_; }
+  /// Unwrapped travel at `time`, in world units, what the marker queries take: clamp, the distance
+  /// along the path; loop, lap * L + distance (laps counted from the start, negative before it);
+  /// ping-pong, the phase distance of MarkerSet::crossed_ping_pong (lap * L + distance on the way
+  /// out, lap * L + L - distance on the way back). Non-decreasing in time when the timing is
+  /// (every timing but an overshooting cubic-bezier ease). NaN for NaN; +-inf for +-inf on loop and
+  /// ping-pong (no crossings), the held ends on clamp. A rail of zero duration stays at 0.
+  double travel(double time) const noexcept;
+  /// The markers crossed while travel goes from `from` to `to` (values of travel()), by the wrap
+  /// mode: MarkerSet::crossed, or crossed_ping_pong on a ping-pong rail. Half-open: a marker fires
+  /// on arrival, so splitting one interval into frames fires the same markers in the same order.
+  /// In travel order, into the caller's out[0 .. capacity); when not complete, call again with
+  /// from = resume_from. No allocation.
+  CrossingQuery crossed_travel(double from, double to, MarkerCrossing* out, std::size_t capacity) const noexcept;
+  /// The markers crossed between rail times t0 and t1 (t0 < t1 for forward time):
+  /// crossed_travel(travel(t0), travel(t1), ...). Resume with crossed_travel(resume_from, travel(t1)).
+  CrossingQuery crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept;
 
   /// Samples at `time`. `target_position` is where a look-at rail with a target_rail looks (pass
   /// the target rail's position at the same time); the angular velocity then treats that point as
@@ -86,6 +116,7 @@ class BakedRail {
     glm::dvec3 tangent{0.0};   // unit tangent at `at` (zero on a path that never moves)
   };
   Motion motion(double time) const noexcept;
+  double follow_travel(double time) const noexcept;  // travel() of a kFollow rail
   Placement place(const Motion& m, RailCursor* cursor) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
@@ -101,6 +132,9 @@ class BakedRail {
   Ease ease_;
   MonotoneCubic distance_keys_;
   double key_offset_ = 0.0;  // first distance key time (motion time 0)
+  RailProfile profile_;      // kProfile timing: motion time -> distance, rest to rest
+  FollowTrack follow_;       // kFollow timing: rail time (start_ + tau) -> unwrapped distance
+  int follow_rail_ = -1;     // kFollow timing: index of the followed rail in the set
   RailOrientation orientation_;
   int target_rail_ = -1;
   RotationMinimizingFrames rmf_;
@@ -112,11 +146,13 @@ class BakedRail {
   bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false;
   bool has_camera_ = false;
   RailCamera camera_;
+  MarkerSet markers_;
 };
 
 /// Builds one rail on its path. Validates both (RawPath::validate, RawRail::validate,
 /// validate_rail_against_path); a look-at with `target_rail` needs RailSet (its index is resolved
-/// there). Errors are relative to the rail ("timing/speed") or the path ("points/3").
+/// there), and `follow` timing needs it too (kUnsupported at "timing/target_rail": the target's
+/// motion is baked in). Errors are relative to the rail ("timing/speed") or the path ("points/3").
 Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options = {});
 
 /// All rails of a file, built together so look-at target rails resolve. Const sampling is
@@ -136,7 +172,9 @@ class RailSet {
   std::vector<BakedRail> rails_;
 };
 
-/// Builds every rail of a file. Errors are prefixed "/rails/I/" or "/paths/J/".
+/// Builds every rail of a file. Errors are prefixed "/rails/I/" or "/paths/J/". Follow rails are
+/// built after the rails they follow (order_follow_rails(), rail_check.hpp); rails() stays in file
+/// order.
 Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
                                const BuildOptions& options = {});
 

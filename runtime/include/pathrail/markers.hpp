@@ -14,6 +14,9 @@
 // order (positions are the fixed doubles m + k * L, compared exactly), a marker exactly at a step's
 // end fires once, and a marker at a closed path's seam (distance 0 or L, stored as 0) fires once per
 // pass. Nothing here allocates or throws after building; queries are const and thread-safe.
+//
+// A rail file's `markers` are built into each BakedRail (BakedRail::markers()), which also turns
+// rail time into this unwrapped travel by its wrap mode (BakedRail::travel, BakedRail::crossed).
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 // build_path(): RawPath -> BakedPath. Validates first (RawPath::validate); after that, building
-// cannot fail. Every kind but step becomes piecewise cubic Bézier exactly (G_bezier = M_bezier^-1
-// M G for any cubic basis M), and the arc-length table is baked.
+// fails only on the arc-length table's size limit (ArcLengthOptions::max_table_entries). Every kind
+// but step becomes piecewise cubic Bézier exactly (G_bezier = M_bezier^-1 M G for any cubic basis
+// M), and the arc-length table is baked.
 #pragma once
 
 #include "pathrail/baked_path.hpp"
@@ -16,7 +17,9 @@ struct BuildOptions {
   ArcLengthOptions arc_length;
 };
 
-/// Validates `raw` and bakes it. The error's location is relative to the path ("points/3").
+/// Validates `raw` and bakes it. The error's location is relative to the path ("points/3"). The
+/// one failure after validation: kLimitExceeded (empty location, the message names the path) when
+/// the arc-length table would need more than options.arc_length.max_table_entries entries.
 Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options = {});
 
 }  // namespace pathrail

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +24,8 @@ enum class TimingMode {
   kSpeed,         ///< distance = speed * (t - start).
   kDuration,      ///< distance = L * ease((t - start) / duration).
   kDistanceKeys,  ///< [[t, d], ...] interpolated by a monotone cubic (Fritsch-Carlson).
+  kProfile,       ///< A speed profile with limits, from rest to rest (extension; rail_profile.hpp).
+  kFollow,        ///< Auto-dolly: follows another rail's projection (extension; auto_dolly.hpp).
 };
 
 /// An easing curve mapping the fraction of time to the fraction of distance.
@@ -47,7 +51,26 @@ struct RailTiming {
   double duration = 0.0;   ///< Seconds, > 0 (kDuration).
   Ease ease;               ///< kDuration.
   std::vector<std::pair<double, double>> distance_keys;  ///< (seconds, distance), >= 2 keys (kDistanceKeys).
-  double start = 0.0;      ///< Seconds: when the motion begins (kSpeed, kDuration; also kKeys/kDistanceKeys offsets).
+  // kProfile (extension): a trapezoid (max_speed, max_acceleration), an S-curve with max_jerk, or a
+  // curvature-limited profile with max_lateral_acceleration (not both of the optional two).
+  double max_speed = 0.0;         ///< World units / s, > 0 (kProfile).
+  double max_acceleration = 0.0;  ///< World units / s^2 along the path, > 0 (kProfile).
+  bool has_max_jerk = false;
+  double max_jerk = 0.0;          ///< World units / s^3, > 0, when has_max_jerk (S-curve).
+  bool has_max_lateral_acceleration = false;
+  double max_lateral_acceleration = 0.0;  ///< v^2 kappa limit, world units / s^2, > 0, when has_... .
+  // kFollow (extension, issue 7): the distance along this rail's path follows the projection of
+  // `target_rail`'s position at the same time, smoothed by a critically damped spring (AutoDolly),
+  // baked by bake_follow_track() over the target's motion at `rate` Hz. Start and duration are the
+  // target's; `start` is not used. max_speed (above) is the optional speed cap (has_max_speed).
+  std::string target_rail;      ///< Name of the rail followed; non-empty, not this rail (kFollow).
+  double smoothing_time = 0.0;  ///< Seconds, finite and >= 0 (kFollow; 0 = no smoothing).
+  bool has_max_speed = false;   ///< kFollow: max_speed given (else no cap).
+  bool has_rate = false;
+  double rate = 120.0;          ///< Hz of the bake, finite and > 0 (kFollow; 120 when not given).
+  bool has_window = false;
+  double window = 0.0;          ///< Tracker window, world units, finite and >= 0 (kFollow; 0 = its default).
+  double start = 0.0;      ///< Seconds: when the motion begins (kSpeed, kDuration, kProfile; also kKeys/kDistanceKeys offsets).
   bool start_given = false;  ///< True when the file had `start` (the writer then writes it back).
 };
 
@@ -82,6 +105,18 @@ struct RailCamera {
   std::vector<std::pair<double, double>> yfov_keys;  ///< (distance, radians).
 };
 
+/// A named marker on a rail's path (rail-file `markers`, an extension of DESIGN.md §6): either at a
+/// distance along the path or at a knot. Baked into the rail's MarkerSet (markers.hpp).
+struct RailMarker {
+  std::string name;  ///< Non-empty; need not be unique (crossings report the marker's index).
+  /// World units along the path, in [0, L] (used when `key` is empty). On a closed path L is the
+  /// seam, the same place as 0.
+  double distance = 0.0;
+  /// Knot index in [0, segments]: the marker sits at that knot's cumulative distance. The file
+  /// keeps it as a key (the writer writes `key`, not the distance).
+  std::optional<std::size_t> key;
+};
+
 struct RawRail {
   std::string name;
   std::string path;  ///< Name of the path it follows.
@@ -92,6 +127,7 @@ struct RawRail {
   std::vector<std::pair<double, glm::dvec3>> scale;  ///< (distance, [sx, sy, sz]).
   bool has_camera = false;  ///< True when the rail has a `camera` object (the sampler then outputs yfov).
   RailCamera camera;
+  std::vector<RailMarker> markers;  ///< Optional, in file order (extension; see RailMarker).
 
   /// Checks every rule that does not need the path, in this order (first failure returned; the
   /// location is relative to the rail, e.g. "timing/speed", "roll/3/0"):
@@ -100,13 +136,21 @@ struct RawRail {
   ///     a kCubicBezier ease finite with x1, x2 in [0, 1] ("timing/ease/0" or "/2"); kDistanceKeys:
   ///     at least 2 keys (kTooFewPoints), finite, t strictly increasing (kNotIncreasing at
   ///     "timing/keys/I/0"), d >= 0 (kOutOfRange) and non-decreasing ("timing/keys/I/1");
+  ///     kProfile: max_speed, max_acceleration (and max_jerk, max_lateral_acceleration when given)
+  ///     finite (kNotFinite) and > 0 (kOutOfRange) at "timing/max_speed" etc.; max_jerk with
+  ///     max_lateral_acceleration is kUnsupported at "timing/max_jerk"; kFollow: target_rail
+  ///     non-empty (kMissingField) and not this rail (kUnresolvedName) at "timing/target_rail",
+  ///     smoothing_time finite and >= 0, max_speed (when given) and rate (when given) finite and > 0,
+  ///     window (when given) finite and >= 0 (kNotFinite / kOutOfRange at "timing/<field>");
   ///  3. orientation: `up` finite and non-zero; kLookAt: exactly one of `target` (has_target, finite)
   ///     and `target_rail` (kMissingField at "orientation/target" when neither, kUnsupported at
   ///     "orientation/target_rail" when both), and target_rail != name (kUnresolvedName); kKeys: at
   ///     least one rotation (kMissingField), each finite ("orientation/rotations/I/K", K in file order
   ///     x, y, z, w) and of length 1 within 1e-3 (kOutOfRange; they are normalized when baked);
   ///  4. roll, scale (and camera yfov_keys): finite, distances >= 0 and strictly increasing;
-  ///  5. with has_camera: yfov in (0, pi), znear > 0, zfar > znear, yfov_keys values in (0, pi).
+  ///  5. with has_camera: yfov in (0, pi), znear > 0, zfar > znear, yfov_keys values in (0, pi);
+  ///  6. markers: a non-empty name (kMissingField at "markers/I/name"); without a key, a finite
+  ///     distance (kNotFinite) >= 0 (kOutOfRange at "markers/I/distance").
   /// Fields that do not belong to the modes in use (e.g. `speed` in kKeys timing) are not checked.
   /// The path-dependent rules (distances <= L, one rotation per knot, step paths) are in
   /// validate_rail_against_path() (rail_check.hpp). Whether target_rail names an existing rail is
@@ -114,7 +158,7 @@ struct RawRail {
   Status validate() const;
 };
 
-// Rail-file names of the enums: "keys" | "speed" | "duration" | "distance-keys"; "clamp" | "loop" |
+// Rail-file names of the enums: "keys" | "speed" | "duration" | "distance-keys" | "profile" | "follow"; "clamp" | "loop" |
 // "ping-pong"; "rmf" | "tangent" | "look-at" | "keys"; "-z" | "+z" | "-x" | "+x" | "-y" | "+y";
 // "slerp" | "cubic". Each parse_* returns false on an unknown (or differently cased) name and then
 // leaves *out unchanged.

@@ -1,0 +1,103 @@
+// The command-line rows of docs/bad-input.md that test_cli.cpp does not already cover: input that
+// is not a regular file (a FIFO must not hang, a folder), output to places that cannot be written
+// (a missing folder, a read-only folder, a folder's own name), and a glTF that breaks a loader
+// rule. Bad input and unwritable output are exit 1 with one line on stderr naming the file; no
+// output file and no temporary are left behind.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli_runner.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+
+const std::string kDemo = std::string(PATHRAIL_SAMPLES_DATA) + "/camera_rail.json";
+const std::string kOut = std::string(PATHRAIL_TEST_OUTPUT) + "/catalogue";
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+std::vector<std::string> listing(const std::string& dir) {
+  std::vector<std::string> names;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d))
+      if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0) names.push_back(e->d_name);
+    ::closedir(d);
+  }
+  return names;
+}
+
+void make_dirs() {
+  ::mkdir(PATHRAIL_TEST_OUTPUT, 0755);
+  ::mkdir(kOut.c_str(), 0755);
+}
+
+// Exit 1, one line on stderr that names `file` and contains `part`, nothing on stdout.
+void expect_bad(const CliResult& r, const std::string& file, const std::string& part) {
+  INFO("stderr: ", r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find(file) != std::string::npos);
+  CHECK(r.err.find(part) != std::string::npos);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(r.out.empty());
+}
+
+}  // namespace
+
+TEST_SUITE("CliCatalogue") {
+  TEST_CASE("cli catalogue: a FIFO or a folder as input is exit 1 naming it, without hanging") {
+    make_dirs();
+    const std::string fifo = kOut + "/input.fifo";
+    ::unlink(fifo.c_str());
+    REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+    expect_bad(run_cli("inspect '" + fifo + "'"), fifo, "not a regular file");
+    ::unlink(fifo.c_str());
+    expect_bad(run_cli("inspect '" + kOut + "'"), kOut, "not a regular file");
+  }
+
+  TEST_CASE("cli catalogue: output into a missing folder, onto a folder, or into a read-only folder is exit 1 and leaves nothing") {
+    make_dirs();
+    for (const char* to : {"bezier", "gltf", "svg"}) {
+      const std::string ext = std::string(to) == "bezier" ? ".json" : std::string(to) == "gltf" ? ".glb" : ".svg";
+      INFO("--to ", to);
+      const std::string missing = kOut + "/no/such/folder/out" + ext;
+      expect_bad(run_cli("convert '" + kDemo + "' --to " + to + " -o '" + missing + "'"), missing, "");
+      CHECK_FALSE(file_exists(missing));
+
+      const std::string folder = kOut + "/folder_named_out" + ext;
+      ::mkdir(folder.c_str(), 0755);
+      expect_bad(run_cli("convert '" + kDemo + "' --to " + to + " -o '" + folder + "'"), folder, "");
+      struct stat st;
+      REQUIRE(::stat(folder.c_str(), &st) == 0);
+      CHECK(S_ISDIR(st.st_mode));
+      CHECK(listing(folder).empty());
+
+      const std::string locked = kOut + "/locked";
+      ::mkdir(locked.c_str(), 0755);
+      REQUIRE(::chmod(locked.c_str(), 0555) == 0);
+      if (::geteuid() != 0) {  // root may write anywhere
+        const std::string target = locked + "/out" + ext;
+        expect_bad(run_cli("convert '" + kDemo + "' --to " + to + " -o '" + target + "'"), target, "");
+        CHECK(listing(locked).empty());
+      }
+      ::chmod(locked.c_str(), 0755);
+    }
+    for (const std::string& name : listing(kOut)) CHECK(name.find(".tmp.") == std::string::npos);
+  }
+
+  TEST_CASE("cli catalogue: sample -o into a missing folder is exit 1 and writes nothing") {
+    make_dirs();
+    const std::string missing = kOut + "/absent/frames.csv";
+    expect_bad(run_cli("sample '" + kDemo + "' --rail camera --frames 3 -o '" + missing + "'"), missing, "");
+    CHECK_FALSE(file_exists(missing));
+  }
+}
