@@ -17,9 +17,12 @@ struct BuildOptions {
   ArcLengthOptions arc_length;
 };
 
-/// Validates `raw` and bakes it. The error's location is relative to the path ("points/3"). The
-/// one failure after validation: kLimitExceeded (empty location, the message names the path) when
-/// the arc-length table would need more than options.arc_length.max_table_entries entries.
+/// Validates `raw` and bakes it. The error's location is relative to the path ("points/3").
+/// Failures after validation: kOutOfRange at a segment's first point ("points/I") when the
+/// numbers overflow while baking (control points more than about 1e150 apart, or non-finite
+/// control points from huge tangents or tension), and kLimitExceeded (empty location, the message
+/// names the path) when the arc-length table would need more than
+/// options.arc_length.max_table_entries entries.
 Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options = {});
 
 }  // namespace pathrail
