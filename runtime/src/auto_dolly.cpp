@@ -196,6 +196,7 @@ double FollowTrack::distance(double t) const noexcept {
   const std::size_t k = interval(t);
   const double h = times_[k + 1] - times_[k];
   const double s = (t - times_[k]) / h;
+  if (linear_) return distances_[k] + (distances_[k + 1] - distances_[k]) * s;
   // Cubic Hermite written as x0 + (x1 - x0) h01 + h (v0 h10 + v1 h11), since h00 + h01 = 1: exact
   // at s = 0.
   const double s2 = s * s, s3 = s2 * s;
@@ -217,6 +218,7 @@ double FollowTrack::speed(double t) const noexcept {
   const std::size_t k = interval(t);
   if (t == times_[k]) return velocities_[k];
   const double h = times_[k + 1] - times_[k];
+  if (linear_) return (distances_[k + 1] - distances_[k]) / h;
   const double s = (t - times_[k]) / h;
   const double d10 = (3.0 * s - 4.0) * s + 1.0;
   const double d01 = 6.0 * s * (1.0 - s);
@@ -259,6 +261,7 @@ Result<FollowTrack> bake_follow_track(const BakedPath& path, const std::function
   track.rate_hz_ = rate_hz;
   track.length_ = path.length();
   track.closed_ = path.closed();
+  track.linear_ = options.smoothing_time == 0.0;
   const std::size_t count = steps + 1 + (partial ? 1 : 0);
   track.times_.clear();
   track.distances_.clear();

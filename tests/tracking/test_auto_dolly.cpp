@@ -601,3 +601,29 @@ TEST_CASE("bake_follow_track equals stepping an AutoDolly and is C1, on a closed
   CHECK(baked->distance(16.0) > 3.0 * path.length());  // laps counted
   for (std::size_t k = 1; k < baked->sample_count(); ++k) CHECK(baked->sample_distance(k) >= baked->sample_distance(k - 1));
 }
+
+TEST_CASE("bake_follow_track without smoothing interpolates linearly and never overshoots a jump") {
+  const BakedPath path = build(make_path(PathKind::kLinear, {{0, 0, 0}, {20, 0, 0}}, false));
+  // The target jumps from x = 2 to x = 12 at t = 0.5 and back to 5 at t = 1: snapped samples.
+  const auto target = [](double t) { return glm::dvec3(t < 0.5 ? 2.0 : (t < 1.0 ? 12.0 : 5.0), 1.0, 0.0); };
+  AutoDollyOptions options;
+  options.smoothing_time = 0.0;
+  Result<FollowTrack> baked = bake_follow_track(path, target, 0.0, 2.0, 10.0, options);
+  REQUIRE(baked.ok());
+  const FollowTrack& track = baked.value();
+  Random rng(0x6c696e);
+  for (int i = 0; i < 500; ++i) {
+    const double t = uniform(rng, 0.0, 2.0);
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::floor(t * 10.0)), track.sample_count() - 2);
+    const double d0 = track.sample_distance(k), d1 = track.sample_distance(k + 1);
+    const double s = (t - track.sample_time(k)) / (track.sample_time(k + 1) - track.sample_time(k));
+    INFO("t ", t);
+    CHECK(track.distance(t) >= std::fmin(d0, d1) - 1e-12);
+    CHECK(track.distance(t) <= std::fmax(d0, d1) + 1e-12);
+    CHECK(track.distance(t) == doctest::Approx(d0 + (d1 - d0) * s).epsilon(1e-12).scale(20.0));
+    if (t > track.sample_time(k) && t < track.sample_time(k + 1)) {
+      CHECK(track.speed(t) == doctest::Approx((d1 - d0) * 10.0).epsilon(1e-9).scale(1.0));
+    }
+  }
+  CHECK(track.distance(0.75) == doctest::Approx(12.0).epsilon(1e-12));
+}

@@ -136,13 +136,16 @@ class FollowTrack {
   double path_length() const noexcept { return length_; }
   bool closed() const noexcept { return closed_; }
 
-  /// Unwrapped distance at time t: the samples exactly at their times, C1 Hermite between, held
-  /// (clamped) before start() and after start() + duration(); NaN gives the first sample.
+  /// Unwrapped distance at time t: the samples exactly at their times, C1 Hermite between (linear
+  /// when smoothing_time was 0: the snapped velocities are step averages, and a Hermite through
+  /// them would overshoot each jump of the goal), held (clamped) before start() and after
+  /// start() + duration(); NaN gives the first sample.
   double distance(double t) const noexcept;
   /// distance(t) folded onto the path: floor-modulo the length when closed (in [0, L)).
   double path_distance(double t) const noexcept;
   /// d distance / dt at t (signed, world units / s): the simulated velocity at the samples, the
-  /// Hermite's derivative between, 0 outside [start(), start() + duration()] and for NaN.
+  /// Hermite's derivative between (the step's slope when linear), 0 outside
+  /// [start(), start() + duration()] and for NaN.
   double speed(double t) const noexcept;
 
  private:
@@ -154,6 +157,7 @@ class FollowTrack {
   double rate_hz_ = 1.0;
   double length_ = 0.0;
   bool closed_ = false;
+  bool linear_ = false;  // smoothing_time 0: interpolate linearly between samples
   std::vector<double> times_{0.0};
   std::vector<double> distances_{0.0};
   std::vector<double> velocities_{0.0};
