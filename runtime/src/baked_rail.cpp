@@ -269,10 +269,11 @@ double BakedRail::travel(double time) const noexcept {
 
 double BakedRail::follow_travel(double time) const noexcept {
   // The follow track's unwrapped distance (laps of a closed path counted, and the dolly may go
-  // backward). Loop: each lap adds the lap's net travel, so travel is continuous where a closed
-  // loop's lap ends where it began; ping-pong: the way back retraces the way out, as a phase
-  // of MarkerSet::crossed_ping_pong (lap L + d out, lap L + L - d back, d the track's distance
-  // clamped to [0, L]), meaningful for a track that runs forward within [0, L].
+  // backward). Loop: each period adds a whole number of laps P, the one nearest the period's net
+  // travel, so travel modulo L stays the sampled distance and the restart at each period counts as
+  // the short move it is; ping-pong (open paths only, where the track stays in [0, L]): the way
+  // back retraces the way out, as a phase of MarkerSet::crossed_ping_pong (lap L + d out,
+  // lap L + L - d back).
   const double T = duration_;
   const double t = time - start_;
   if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return follow_.distance(start_ + wrap_time(time));
@@ -284,9 +285,12 @@ double BakedRail::follow_travel(double time) const noexcept {
     lap += 1.0;
     r = 0.0;
   }
-  const double first = follow_.distance(start_), last = follow_.distance(start_ + T);
-  if (wrap_ == WrapMode::kLoop) return lap * (last - first) + follow_.distance(start_ + r);
   const double L = path_.length();
+  if (wrap_ == WrapMode::kLoop) {
+    const double net = follow_.distance(start_ + T) - follow_.distance(start_);
+    const double period = L > 0.0 ? L * std::round(net / L) : 0.0;
+    return lap * period + follow_.distance(start_ + r);
+  }
   const bool back = std::fmod(lap, 2.0) != 0.0;
   const double d = std::clamp(follow_.distance(start_ + (back ? T - r : r)), 0.0, L);
   return lap * L + (back ? L - d : d);

@@ -62,6 +62,12 @@ Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
                       "`");
   }
 
+  if (rail.timing.mode == TimingMode::kFollow && path.closed() && rail.wrap == WrapMode::kPingPong) {
+    // Ping-pong retraces a phase in [0, L]; a dolly on a loop may go round it any number of times.
+    return Status(ErrorCode::kUnsupported, "wrap",
+                  "a follow rail on a closed path cannot ping-pong (use loop or clamp)");
+  }
+
   if (rail.timing.mode == TimingMode::kDistanceKeys) {
     const auto& keys = rail.timing.distance_keys;
     for (std::size_t i = 0; i < keys.size(); ++i) {

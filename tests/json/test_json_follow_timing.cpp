@@ -6,6 +6,7 @@
 #include <string>
 
 #include "json_test_helpers.hpp"
+#include "pathrail/baked_rail.hpp"
 
 using namespace pathrail;
 using namespace pathrail_test;
@@ -40,7 +41,8 @@ TEST_SUITE("JsonFollowTiming") {
     CHECK(t.window == 4.0);
     CHECK_FALSE(t.start_given);
     // Only the required fields: the defaults (no cap, 120 Hz, the tracker's window).
-    const RailTiming& d = expect_ok(follow_file(R"("smoothing_time": 0)")).rails.at(1).timing;
+    const RailFile defaults = expect_ok(follow_file(R"("smoothing_time": 0)"));
+    const RailTiming& d = defaults.rails.at(1).timing;
     CHECK(d.smoothing_time == 0.0);
     CHECK_FALSE(d.has_max_speed);
     CHECK_FALSE(d.has_rate);
@@ -94,7 +96,8 @@ TEST_SUITE("JsonFollowTiming") {
     expect_error(follow_file(""), ErrorCode::kMissingField, at + "smoothing_time");
     expect_error(follow_file(R"("smoothing_time": 1)", "nobody"), ErrorCode::kUnresolvedName, at + "target_rail");
     expect_error(follow_file(R"("smoothing_time": 1)", "camera"), ErrorCode::kUnresolvedName, at + "target_rail");
-    expect_error(follow_file(R"("smoothing_time": 1)", ""), ErrorCode::kMissingField, at + "target_rail");
+    // An empty name is the reader's general rule for names (as for a look-at target_rail).
+    expect_error(follow_file(R"("smoothing_time": 1)", ""), ErrorCode::kOutOfRange, at + "target_rail");
     expect_error(follow_file(R"("smoothing_time": -1)"), ErrorCode::kOutOfRange, at + "smoothing_time");
     expect_error(follow_file(R"("smoothing_time": "slow")"), ErrorCode::kWrongType, at + "smoothing_time");
     expect_error(follow_file(R"("smoothing_time": 1, "max_speed": 0)"), ErrorCode::kOutOfRange, at + "max_speed");

@@ -197,6 +197,7 @@ TEST_SUITE("rail follow timing") {
       CAPTURE(smoothing);
       std::vector<RawRail> rails = {speed_rail("runner", "inner", 6.0), follow_rail("camera", "outer", "runner", smoothing)};
       rails[1].wrap = WrapMode::kClamp;
+      rails[1].markers = {RailMarker{"seam", 0.0, {}}};  // the camera passes its seam once
       const RailSet set = build_set(paths, rails);
       const BakedRail& camera = set.rails()[1];
       const FollowTrack& track = camera.follow_track();
@@ -224,12 +225,60 @@ TEST_SUITE("rail follow timing") {
         CHECK(camera.travel(t) == track.distance(t));
       }
       CHECK(seam_crossings == 1);
+      // Marker crossings take the unwrapped travel: the seam marker fires once, going forward.
+      MarkerCrossing crossings[4];
+      const CrossingQuery q = camera.crossed(camera.start_time(), camera.start_time() + camera.duration(), crossings, 4);
+      REQUIRE(q.count == 1);
+      CHECK(crossings[0].marker == 0);
+      CHECK(crossings[0].direction == 1);
       // One lap of the runner is one lap of the camera, less the lag (v_camera * smoothing at most).
       const double net = track.sample_distance(track.sample_count() - 1) - track.sample_distance(0);
       const double camera_speed = 6.0 * L / set.rails()[0].path().length();
       CHECK(net <= L + 1e-6);
       CHECK(net >= L - camera_speed * smoothing - camera_speed / 120.0 - 0.02 * L);
     }
+  }
+
+  TEST_CASE("a looping follow rail: travel modulo L is the sampled distance, and each restart is a short move") {
+    const std::vector<RawPath> paths = {ring("inner", 5.0, 0.5 * kPi), ring("outer", 8.0, 0.0)};
+    std::vector<RawRail> rails = {speed_rail("runner", "inner", 6.0), follow_rail("camera", "outer", "runner", 0.3)};
+    rails[1].wrap = WrapMode::kLoop;
+    rails[1].markers = {RailMarker{"seam", 0.0, {}}, RailMarker{"half", 0.0, {}}};
+    const RailSet probe = build_set(paths, rails);
+    rails[1].markers[1].distance = 0.5 * probe.rails()[1].path().length();
+    const RailSet set = build_set(paths, rails);
+    const BakedRail& camera = set.rails()[1];
+    const double L = camera.path().length();
+    const double T = camera.duration();
+    REQUIRE(T > 0.0);
+    const double fps = 60.0;
+    double previous_travel = camera.travel(camera.start_time());
+    std::size_t fired = 0;
+    for (int k = 1; k <= static_cast<int>(4.0 * T * fps); ++k) {
+      const double t = camera.start_time() + k / fps;
+      CAPTURE(t);
+      const double travel = camera.travel(t);
+      const double d = set.sample(1, t).distance;
+      CHECK(std::fabs(std::remainder(travel - d, L)) <= 1e-9 * (L + std::fabs(travel)));
+      // The camera never moves more than a small part of a lap per frame, restarts included.
+      CHECK(std::fabs(travel - previous_travel) < 0.25 * L);
+      MarkerCrossing out[8];
+      fired += camera.crossed(t - 1.0 / fps, t, out, 8).count;
+      previous_travel = travel;
+    }
+    // About one lap per period, so each marker fires about once per period (four periods).
+    CHECK(fired >= 6);
+    CHECK(fired <= 10);
+  }
+
+  TEST_CASE("a follow rail on a closed path cannot ping-pong") {
+    const std::vector<RawPath> paths = {ring("inner", 5.0, 0.5 * kPi), ring("outer", 8.0, 0.0)};
+    std::vector<RawRail> rails = {speed_rail("runner", "inner", 6.0), follow_rail("camera", "outer", "runner", 0.3)};
+    rails[1].wrap = WrapMode::kPingPong;
+    const Result<RailSet> made = build_rail_set(paths, rails);
+    REQUIRE_FALSE(made.ok());
+    CHECK(made.status().code() == ErrorCode::kUnsupported);
+    CHECK(made.status().location() == "/rails/1/wrap");
   }
 
   TEST_CASE("a chain of follow rails builds in dependency order and look-at edges are no cycle") {
@@ -361,6 +410,12 @@ TEST_SUITE("rail follow timing") {
       camera.wrap = static_cast<WrapMode>(uniform_int(rng, 0, 2));
       const Result<RailSet> made = build_rail_set({runner_path, camera_path}, {runner, camera});
       INFO(made.status().to_string());
+      if (camera_path.closed && camera.wrap == WrapMode::kPingPong) {
+        REQUIRE_FALSE(made.ok());
+        CHECK(made.status().code() == ErrorCode::kUnsupported);
+        CHECK(made.status().location().find("wrap") != std::string::npos);
+        continue;
+      }
       REQUIRE(made.ok());
       ++built;
       const RailSet& set = made.value();
@@ -387,6 +442,11 @@ TEST_SUITE("rail follow timing") {
         CHECK(s.distance >= 0.0);
         CHECK(s.distance <= L);
         CHECK(std::isfinite(rail.travel(t)));
+        if (camera.wrap == WrapMode::kLoop && L > 0.0) {
+          // Travel modulo L is where the camera is (what the markers need), in every period.
+          const double gap = std::fabs(std::remainder(rail.travel(t) - s.distance, L));
+          CHECK(gap <= 1e-9 * (L + std::fabs(rail.travel(t))));
+        }
       }
     }
     CHECK(built >= cases / 2);

@@ -64,7 +64,7 @@ struct RailTiming {
   // baked by bake_follow_track() over the target's motion at `rate` Hz. Start and duration are the
   // target's; `start` is not used. max_speed (above) is the optional speed cap (has_max_speed).
   std::string target_rail;      ///< Name of the rail followed; non-empty, not this rail (kFollow).
-  double smoothing_time = 0.0;  ///< Seconds, finite and >= 0 (kFollow; 0 = no smoothing).
+  double smoothing_time = 0.25; ///< Seconds, finite and >= 0 (kFollow; 0 = no smoothing; required in files).
   bool has_max_speed = false;   ///< kFollow: max_speed given (else no cap).
   bool has_rate = false;
   double rate = 120.0;          ///< Hz of the bake, finite and > 0 (kFollow; 120 when not given).
