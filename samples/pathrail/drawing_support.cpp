@@ -43,18 +43,28 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
       reason[i] = st.to_string() + " (on the new " + std::string(verb) + " output)";
     }
   }
-  // A look-at rail whose target rail was dropped goes too (repeat until nothing changes).
+  // A rail that looks at or follows a dropped rail goes too (repeat until nothing changes).
+  auto dropped = [&](const std::string& name) {
+    for (std::size_t j = 0; j < input.rails.size(); ++j)
+      if (input.rails[j].name == name && !keep[j]) return true;
+    return false;
+  };
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < input.rails.size(); ++i) {
-      const RailOrientation& o = input.rails[i].orientation;
-      if (!keep[i] || o.mode != OrientationMode::kLookAt || o.target_rail.empty()) continue;
-      for (std::size_t j = 0; j < input.rails.size(); ++j)
-        if (input.rails[j].name == o.target_rail && !keep[j]) {
-          keep[i] = false;
-          reason[i] = "its target rail '" + o.target_rail + "' was dropped";
-          changed = true;
-        }
+      if (!keep[i]) continue;
+      const RawRail& rail = input.rails[i];
+      std::string target;
+      if (rail.timing.mode == TimingMode::kFollow && dropped(rail.timing.target_rail)) {
+        target = rail.timing.target_rail;
+      } else if (rail.orientation.mode == OrientationMode::kLookAt && dropped(rail.orientation.target_rail)) {
+        target = rail.orientation.target_rail;
+      }
+      if (!target.empty()) {
+        keep[i] = false;
+        reason[i] = "its target rail '" + target + "' was dropped";
+        changed = true;
+      }
     }
   }
   for (std::size_t i = 0; i < input.rails.size(); ++i) {

@@ -72,6 +72,19 @@ TEST_SUITE("DrawingCli") {
     const CliResult s = run_cli("subdivide '" + keyed + "' --levels 1");
     REQUIRE(s.exit_code == 0);
     CHECK(s.err.find("rail 'r' dropped") != std::string::npos);
+    // A rail that follows (or looks at) a dropped rail goes too, with the reason.
+    const std::string follower = write_temp_file("follower.json", R"({"pathrail": 1, "paths": [
+      {"name": "p", "kind": "catmull-rom", "points": [[0, 0, 0], [4, 0, 1], [8, 2, 1]]},
+      {"name": "q", "kind": "linear", "points": [[0, 1, 0], [8, 1, 0]]}],
+      "rails": [{"name": "r", "path": "p", "orientation": {"mode": "keys",
+        "rotations": [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 1]]}},
+       {"name": "cam", "path": "q", "timing": {"mode": "follow", "target_rail": "r", "smoothing_time": 0.2}},
+       {"name": "eye", "path": "q", "orientation": {"mode": "look-at", "target_rail": "cam"}}]})");
+    const CliResult f = run_cli("flatten '" + follower + "' --tolerance 0.001");
+    REQUIRE(f.exit_code == 0);
+    CHECK(f.err.find("rail 'cam' dropped: its target rail 'r' was dropped") != std::string::npos);
+    CHECK(f.err.find("rail 'eye' dropped: its target rail 'cam' was dropped") != std::string::npos);
+    CHECK(read_back(f.out).rails.empty());
     const std::string step = write_temp_file("step.json", R"({"pathrail": 1, "paths": [
       {"name": "s", "kind": "step", "points": [[0, 0, 0], [1, 0, 0]]}]})");
     for (const std::string& cmd : {std::string("flatten '") + step + "' --tolerance 0.1",
