@@ -27,7 +27,8 @@ const KindCase kKindCases[] = {
 };
 const std::size_t kKindCaseCount = sizeof(kKindCases) / sizeof(kKindCases[0]);
 
-const char* const kModeNames[] = {"rmf", "tangent", "look-at", "look-at-rail", "keys", "keys-cubic"};
+const char* const kModeNames[] = {"rmf",  "tangent",    "look-at", "look-at-rail",
+                                  "keys", "keys-cubic", "profile", "follow"};
 
 namespace {
 
@@ -135,6 +136,30 @@ GoldenSet make_golden_set(std::size_t kind_index, bool closed) {
   keys.orientation.interpolation = RotationInterpolation::kCubic;
   keys.wrap = WrapMode::kPingPong;
   rails.push_back(keys);
+
+  // Timings with state baked at build time: a speed profile (curvature-limited when open, S-curve
+  // when closed) and an auto-dolly following the subject.
+  RawRail profile = base_rail("profile", OrientationMode::kRmf, length);
+  profile.timing.mode = TimingMode::kProfile;
+  profile.timing.max_speed = 3.0;
+  profile.timing.max_acceleration = 2.0;
+  if (closed) {
+    profile.timing.has_max_jerk = true;
+    profile.timing.max_jerk = 5.0;
+    profile.wrap = WrapMode::kLoop;
+  } else {
+    profile.timing.has_max_lateral_acceleration = true;
+    profile.timing.max_lateral_acceleration = 4.0;
+  }
+  rails.push_back(profile);
+
+  RawRail follow = base_rail("follow", OrientationMode::kTangent, length);
+  follow.timing.mode = TimingMode::kFollow;
+  follow.timing.target_rail = "subject";
+  follow.timing.smoothing_time = 0.3;
+  follow.timing.has_rate = true;
+  follow.timing.rate = 60.0;
+  rails.push_back(follow);
 
   RawRail subject;
   subject.name = "subject";

@@ -25,9 +25,10 @@ struct KindCase {
 extern const KindCase kKindCases[];
 extern const std::size_t kKindCaseCount;
 
-/// The orientation modes hashed per set (rail names in the set, in this order).
+/// The rails hashed per set: one per orientation mode, then a profile and a follow timing (rail
+/// names in the set, in this order).
 extern const char* const kModeNames[];
-constexpr std::size_t kModeCount = 6;
+constexpr std::size_t kModeCount = 8;
 
 /// Frames sampled per rail.
 constexpr std::size_t kFramesPerRail = 160;
