@@ -312,6 +312,8 @@ RawRail random_rail(Random& rng, const std::string& name, const std::string& pat
     r.timing.start_given = true;
   }
   r.wrap = static_cast<WrapMode>(uniform_int(rng, 0, 2));
+  // A follow rail on a closed path cannot ping-pong (rail_check.cpp).
+  if (r.timing.mode == TimingMode::kFollow && path.closed() && r.wrap == WrapMode::kPingPong) r.wrap = WrapMode::kLoop;
   RailOrientation& o = r.orientation;
   o.mode = static_cast<OrientationMode>(uniform_int(rng, 0, 3));
   o.forward = static_cast<ForwardAxis>(uniform_int(rng, 0, 5));

@@ -62,6 +62,12 @@ TEST_SUITE("JsonRoundTrip") {
     CHECK(report.warnings.empty());
     REQUIRE(file.paths.size() == 8);
     REQUIRE(file.rails.size() == 9);
+    const RawRail& runner = *file.find_rail("runner");
+    REQUIRE(runner.markers.size() == 2);
+    CHECK(runner.markers[0].name == "gate");
+    CHECK(runner.markers[0].distance == 1.5);
+    CHECK_FALSE(runner.markers[0].key.has_value());
+    CHECK(runner.markers[1].key == std::optional<std::size_t>(0));
     const RawPath& cr = *file.find_path("cr");
     CHECK(cr.alpha == 1.0);
     CHECK(cr.tension == 0.25);
