@@ -235,6 +235,22 @@ double BakedRail::wrap_time(double time, double* direction) const noexcept {
   return 0.0;
 }
 
+namespace {
+
+// t = lap * T + r with lap an integer and r in [0, T), decomposed here (not by wrap_time) so that
+// the lap and the time into it agree even where t / T rounds across an integer. T > 0, t finite.
+void split_period(double t, double T, double* lap, double* r) noexcept {
+  *lap = std::floor(t / T);
+  *r = t - *lap * T;
+  if (*r < 0.0) *r = 0.0;
+  if (*r >= T) {
+    *lap += 1.0;
+    *r = 0.0;
+  }
+}
+
+}  // namespace
+
 double BakedRail::travel(double time) const noexcept {
   if (std::isnan(time)) return time;
   if (timing_mode_ == TimingMode::kFollow) return follow_travel(time);
@@ -251,16 +267,10 @@ double BakedRail::travel(double time) const noexcept {
   const double t = time - start_;
   if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return distance_at(wrap_time(time));
   if (!std::isfinite(t)) return t;
-  // Lap and time into it, decomposed here (not by wrap_time) so that the lap and the time agree
-  // even where t / T rounds across an integer; each lap's travel stays within [lap L, (lap+1) L]
-  // computed as MarkerSet computes marker positions, so travel never steps back at a lap change.
-  double lap = std::floor(t / T);
-  double r = t - lap * T;
-  if (r < 0.0) r = 0.0;
-  if (r >= T) {
-    lap += 1.0;
-    r = 0.0;
-  }
+  // Each lap's travel stays within [lap L, (lap+1) L] computed as MarkerSet computes marker
+  // positions, so travel never steps back at a lap change.
+  double lap = 0.0, r = 0.0;
+  split_period(t, T, &lap, &r);
   const bool back = wrap_ == WrapMode::kPingPong && std::fmod(lap, 2.0) != 0.0;
   const double d = std::clamp(distance_at(back ? T - r : r), 0.0, L);
   const double lo = lap * L, hi = (lap + 1.0) * L;
@@ -278,13 +288,8 @@ double BakedRail::follow_travel(double time) const noexcept {
   const double t = time - start_;
   if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return follow_.distance(start_ + wrap_time(time));
   if (!std::isfinite(t)) return t;
-  double lap = std::floor(t / T);
-  double r = t - lap * T;
-  if (r < 0.0) r = 0.0;
-  if (r >= T) {
-    lap += 1.0;
-    r = 0.0;
-  }
+  double lap = 0.0, r = 0.0;
+  split_period(t, T, &lap, &r);
   const double L = path_.length();
   if (wrap_ == WrapMode::kLoop) {
     const double net = follow_.distance(start_ + T) - follow_.distance(start_);
