@@ -34,10 +34,12 @@ test-asan: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j $(JOBS)
 
-# The concurrency tests under ThreadSanitizer.
+# The concurrency tests under ThreadSanitizer: only the executables that hold them are built
+# (TSAN_TARGETS; the others appear only as <target>_NOT_BUILT placeholders, which -R skips).
+TSAN_TARGETS ?= test_rails test_hardening
 test-tsan: deps
 	cmake -S . -B $(BUILD_TSAN) $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHRAIL_SANITIZE=thread -DPATHRAIL_INSTALL=OFF
-	cmake --build $(BUILD_TSAN) -j $(JOBS)
+	cmake --build $(BUILD_TSAN) -j $(JOBS) --target $(TSAN_TARGETS)
 	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(BUILD_TSAN) --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
 # The libFuzzer targets (tests/fuzz; clang, ASan + UBSan) in $(BUILD_FUZZ). `make fuzz` runs each for

@@ -199,7 +199,14 @@ PathPoint BakedPath::evaluate_time(double time) const noexcept {
   const SegmentDerivatives d = derivatives(at);
   if (segments_.empty()) return {d.position, d.d1, d.d2, d.d3};
   const double k = 1.0 / (knots_[at.segment + 1] - knots_[at.segment]);  // du/dt
-  return {d.position, d.d1 * k, d.d2 * (k * k), d.d3 * (k * k * k)};
+  // Zero stays zero: a step path's derivatives over a denormal time step (k = inf) are 0, not NaN.
+  // (For the other kinds build_path refuses time steps whose derivatives would overflow.)
+  const auto per_second = [](glm::dvec3 v, double factor) {
+    for (int i = 0; i < 3; ++i)
+      if (v[i] != 0.0) v[i] *= factor;
+    return v;
+  };
+  return {d.position, per_second(d.d1, k), per_second(d.d2, k * k), per_second(d.d3, k * k * k)};
 }
 
 }  // namespace pathrail

@@ -4,6 +4,7 @@
 #include "pathrail/path_builder.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,24 @@ namespace {
 // Where a segment's trouble is reported: its first point ("points/3"; bezier: 3 per segment).
 std::string segment_location(const RawPath& raw, std::size_t segment) {
   return "points/" + std::to_string(raw.kind == PathKind::kBezier ? 3 * segment : segment);
+}
+
+double max_abs(const glm::dvec3& v) { return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))); }
+
+// Per-second derivatives are the per-u ones times k = 1 / dt, k^2 and k^3: a time step so small
+// that their bounds (from the control points' differences) overflow is refused at its end time,
+// so evaluate_time never returns an infinity (or 0 * inf = NaN).
+Status check_time_step(const BezierSegment& s, double dt, std::size_t end_key) {
+  const auto& p = s.p;
+  const double b1 = 3.0 * std::fmax(max_abs(p[1] - p[0]), std::fmax(max_abs(p[2] - p[1]), max_abs(p[3] - p[2])));
+  const double b2 = 6.0 * std::fmax(max_abs(p[2] - 2.0 * p[1] + p[0]), max_abs(p[3] - 2.0 * p[2] + p[1]));
+  const double b3 = 6.0 * max_abs(p[3] - 3.0 * p[2] + 3.0 * p[1] - p[0]);
+  const double k = 1.0 / dt;
+  const double limit = 0.125 * std::numeric_limits<double>::max();
+  if (std::isfinite(k) && b1 * k <= limit && b2 * k * k <= limit && b3 * k * k * k <= limit) return Status();
+  return Status(ErrorCode::kOutOfRange, "times/" + std::to_string(end_key),
+                "the time step ending at key " + std::to_string(end_key) +
+                    " is too small for the points: derivatives per second overflow a double");
 }
 }  // namespace
 
@@ -266,6 +285,10 @@ Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options) {
   if (raw.closed) final_value = raw.points.front();
   if (!segments.empty() && raw.kind != PathKind::kStep) final_value = segments.back().p[3];
   std::vector<double> knots = global_knots(raw, segments.size());
+  if (!raw.times.empty() && raw.kind != PathKind::kStep) {
+    for (std::size_t i = 0; i < segments.size(); ++i)
+      if (Status st = check_time_step(segments[i], knots[i + 1] - knots[i], i + 1); !st) return st;
+  }
   return PathBuilderAccess::make(raw, std::move(segments), std::move(knots), final_value, options);
 }
 

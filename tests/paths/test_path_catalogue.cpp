@@ -98,6 +98,29 @@ TEST_SUITE("PathCatalogue") {
     CHECK(s.message().find("overflows") != std::string::npos);
   }
 
+  TEST_CASE("a time step too small for the points is kOutOfRange at its end key, a step path's is fine") {
+    // Found by fuzz_builder_numerics: d3 * k^3 with k = 1 / dt overflows (or 0 * inf = NaN).
+    RawPath line = make_path(PathKind::kLinear, {{0, 0, 0}, {1, 0, 0}, {2, 1, 0}});
+    line.times = {0.0, 1e-200, 1.0};
+    const Status s = expect_build_error(line, ErrorCode::kOutOfRange, "times/1");
+    CHECK(s.message().find("derivatives per second overflow") != std::string::npos);
+    line.times = {0.0, 1e-90, 1.0};  // small but every derivative stays finite
+    const BakedPath ok = bake(line);
+    const PathPoint p = ok.evaluate_time(0.5e-90);
+    CHECK(p.d1.x == doctest::Approx(1e90).epsilon(1e-9));
+    CHECK(std::isfinite(p.d2.x + p.d2.y + p.d3.x + p.d3.y));
+    // A step path's derivatives are zero, whatever the time step: 0, not 0 * inf = NaN.
+    RawPath step = make_path(PathKind::kStep, {{-3, 1e300, -1e300}, {-1e300, -1e300, -1e300}, {1, 1, 1}});
+    step.times = {0.0, 7.9e-323, 0.0625};
+    const BakedPath held = bake(step);
+    for (double t : {0.0, 4e-323, 0.01, -1.0}) {
+      const PathPoint q = held.evaluate_time(t);
+      CHECK(q.d1 == glm::dvec3(0.0));
+      CHECK(q.d2 == glm::dvec3(0.0));
+      CHECK(q.d3 == glm::dvec3(0.0));
+    }
+  }
+
   TEST_CASE("arc-length table size: at max_table_entries it is built unchanged, one over is kLimitExceeded") {
     const int n = pathrail_test::property_count(40);
     pathrail_test::Random rng(8128);
