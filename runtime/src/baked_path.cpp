@@ -18,7 +18,17 @@ double wrap_into(double x, double lo, double period) noexcept {
   return lo + r;
 }
 
-double norm(const glm::dvec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+// |v|. Where the squares would underflow (components below about 1e-154: the sum loses its
+// digits) or overflow, it is taken of v scaled by its largest component, so a unit vector made with
+// it has length 1 at any magnitude; in between it is the plain formula (bit for bit as before).
+double norm(const glm::dvec3& v) {
+  const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
+  if (sum >= 1e-290 && sum <= 1e290) return std::sqrt(sum);
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (!(m > 0.0) || !std::isfinite(m)) return std::sqrt(sum);
+  const glm::dvec3 w = v / m;
+  return m * std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+}
 
 // Size of a segment's control polygon, the scale below which a derivative counts as zero.
 double control_extent(const BezierSegment& s) {

@@ -121,6 +121,20 @@ TEST_SUITE("PathCatalogue") {
     }
   }
 
+  TEST_CASE("tiny coordinates still give unit tangents (found by fuzz_builder_numerics)") {
+    // Squares of 1e-162 underflow; the norm is then taken of the scaled vector.
+    for (double scale : {1e-150, 1e-162, 1e-200, 1e-300}) {
+      CAPTURE(scale);
+      const BakedPath path = bake(make_path(PathKind::kBSpline, {{0, 0, 0}, {scale, 0, 0}, {2 * scale, scale, 0}}));
+      for (double f : {0.0, 0.3, 0.7, 1.0}) {
+        const PathPoint p = path.evaluate_distance(f * path.length());
+        const double length = glm::length(p.d1 / std::fmax(std::fabs(p.d1.x), std::fabs(p.d1.y)));
+        CHECK(std::fabs(p.d1.x * p.d1.x + p.d1.y * p.d1.y + p.d1.z * p.d1.z - 1.0) < 1e-12);
+        CHECK(std::isfinite(length));
+      }
+    }
+  }
+
   TEST_CASE("arc-length table size: at max_table_entries it is built unchanged, one over is kLimitExceeded") {
     const int n = pathrail_test::property_count(40);
     pathrail_test::Random rng(8128);
