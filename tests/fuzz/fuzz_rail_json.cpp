@@ -51,7 +51,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   pathrail::Result<pathrail::RailSet> set = pathrail::build_rail_set(file->paths, file->rails);
   if (!every_path_builds) return 0;
-  check(set.ok());
+  // Timings baked at build time may refuse a valid file the same documented ways: a curvature
+  // profile whose speed limit is 0 somewhere (kOutOfRange), a follow track over its sample limit.
+  if (!set) {
+    check(set.status().code() == pathrail::ErrorCode::kOutOfRange ||
+          set.status().code() == pathrail::ErrorCode::kLimitExceeded);
+    return 0;
+  }
   double extra = 0.0;
   if (size >= sizeof(double)) std::memcpy(&extra, data + size - sizeof(double), sizeof(double));
   for (std::size_t i = 0; i < set->rails().size(); ++i) {
