@@ -209,6 +209,12 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
           if (Status st = push_vec(vec_to_gltf(v), where, &values); !st) return st;
       }
     }
+    // CUBICSPLINE needs two keys (found by fuzz_export_roundtrip: a zero-duration rail has one
+    // frame): one key is written as LINEAR with its value only.
+    if (key_times.size() == 1 && values.size() == 9 && std::string(interpolation) == "CUBICSPLINE") {
+      values = {values[3], values[4], values[5]};
+      interpolation = "LINEAR";
+    }
     std::vector<float> times32;
     if (Status s = times_to_f32(key_times, where + "/translation", &times32); !s) return s;
     {
