@@ -69,8 +69,7 @@ fuzz-build: deps
 fuzz: fuzz-build
 	@$(MAKE) --no-print-directory -j $(FUZZ_PARALLEL) FUZZ_TIME=$(FUZZ_SECONDS) $(addprefix fuzz-run-,$(FUZZ_TARGETS))
 
-# CI's smoke run leaves out export_roundtrip while its open finding (tests/fuzz/findings/) is unfixed.
-FUZZ_SMOKE_TARGETS ?= rail_json gltf_import builder_numerics arc_length
+FUZZ_SMOKE_TARGETS ?= $(FUZZ_TARGETS)
 fuzz-smoke: fuzz-build
 	@$(MAKE) --no-print-directory -j $(FUZZ_PARALLEL) FUZZ_TIME=$(FUZZ_SMOKE_SECONDS) $(addprefix fuzz-run-,$(FUZZ_SMOKE_TARGETS))
 

@@ -15,6 +15,14 @@ glm::dvec3 cross(const glm::dvec3& a, const glm::dvec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// Below this squared length, the difference (or sum) of two unit tangents is rounding noise, and a
+// mirror plane normal to it would be picked by that noise. In a regular double-reflection step the
+// difference has length about 2; it vanishes only where the path reverses (a cusp, or a path that
+// goes back along a line), and there the noise made the roll after the reversal jump at random from
+// one query to the next (found by fuzz_export_roundtrip). 1e-20 is |v| = 1e-10: far above the
+// rounding of unit vectors, far below any turn a path makes between two frame samples.
+constexpr double kUnitNoise2 = 1e-20;
+
 // Rotates v about unit axis k by angle (Rodrigues).
 glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -23,12 +31,13 @@ glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) 
 
 // The normal r0 (perpendicular to unit t0) turned by the minimal rotation taking t0 to unit t1
 // (about t0 x t1), as two reflections: in the plane normal to t0 (t0 -> -t0, r0 unchanged), then in
-// the plane normal to t0 + t1 (-t0 -> t1). Where t1 = -t0 the axis is undefined and r0 is kept.
+// the plane normal to t0 + t1 (-t0 -> t1). Where t1 = -t0 the axis is undefined and r0 is kept (the
+// frame turns half a turn about its normal).
 glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const glm::dvec3& t1) {
   const glm::dvec3 r_l = r0 - 2.0 * dot(t0, r0) * t0;
   const glm::dvec3 v2 = t1 + t0;
   const double c2 = dot(v2, v2);
-  return c2 > 1e-24 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
+  return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
 }
 
 // One double-reflection step: the frame (x0, t0, r0) carried to (x1, t1). When the two points
@@ -36,6 +45,8 @@ glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const gl
 // that the chord's direction is rounding noise (|x1 - x0| below 1e-10 of `scale`, the path's size),
 // the chord gives no direction to reflect in: the frame turns by the minimal rotation from t0 to t1
 // instead (a single reflection there would mirror the normal's component in the plane of the turn).
+// Where the path reverses between the two points (t1 = -t0 along the chord), the first reflection
+// already takes t0 to t1 and the second is skipped: as in minimal_rotation, the normal is kept.
 glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
                              const glm::dvec3& t1, double scale) {
   const glm::dvec3 v1 = x1 - x0;
@@ -46,7 +57,7 @@ glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const g
   const glm::dvec3 t_l = t0 - (2.0 / c1) * dot(v1, t0) * v1;
   const glm::dvec3 v2 = t1 - t_l;
   const double c2 = dot(v2, v2);
-  return c2 > 0.0 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
+  return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
 }
 
 }  // namespace

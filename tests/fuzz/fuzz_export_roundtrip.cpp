@@ -111,6 +111,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double size_p = 1.0, size_v = 0.0;
   for (const pathrail::BezierSegment& s : baked.path().segments())
     for (const glm::dvec3& p : s.p) size_p = std::max({size_p, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  // A step path's final key is in no segment (each segment holds the key it starts at).
+  const glm::dvec3 last = baked.path().end_point();
+  size_p = std::max({size_p, std::fabs(last.x), std::fabs(last.y), std::fabs(last.z)});
   const std::vector<double>& knots = baked.path().knots();
   for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
     const pathrail::BezierSegment& s = baked.path().segments()[k];

@@ -191,6 +191,35 @@ TEST_SUITE("RailOrientation") {
     }
   }
 
+  TEST_CASE("rmf through a reversal: the path goes back along its line, the normal is kept") {
+    // One Bézier segment with collinear control points at 0, 3, 1, -2 along e: it runs out along e
+    // and back through a cusp at u = (30 - sqrt(468)) / 24 ~ 0.3486, between two frame samples
+    // (5/16, 6/16). Tangents before and after are exactly opposite, so the minimal rotation is
+    // undefined; the documented choice keeps the normal (half a turn about it). Before the fix the
+    // roll just past the cusp came from rounding noise and jumped from one query to the next (the
+    // tests/regress/export_roundtrip input).
+    const glm::dvec3 e = unit3({3, 1, -2}), o(1, 2, 3);
+    const RawPath raw = bezier_path({o, o + 3.0 * e, o + 1.0 * e, o - 2.0 * e});
+    const BakedRail rail = make_rail(speed_rail(OrientationMode::kRmf, ForwardAxis::kNegZ, {0, 1, 0}), raw);
+    const double u_cusp = (30.0 - std::sqrt(468.0)) / 24.0;
+    const double f = 9 * u_cusp * (1 - u_cusp) * (1 - u_cusp) + 3 * u_cusp * u_cusp * (1 - u_cusp) - 2 * u_cusp * u_cusp * u_cusp;
+    REQUIRE(rail.path().length() == doctest::Approx(2.0 * f + 2.0).epsilon(1e-9));
+    const RailSample before = rail.sample(0.5 * f);
+    const glm::dvec3 up_before = world_up(before, ForwardAxis::kNegZ);
+    CHECK_VEC3_NEAR(world_forward(before, ForwardAxis::kNegZ), e, 1e-12);
+    CHECK(std::fabs(dot3(up_before, e)) < 1e-12);
+    // Many queries just past the cusp (inside the frame interval that holds it) and further on.
+    int checked = 0;
+    for (double d = f + 1e-9; d < 2.0 * f + 2.0; d += (d < f + 0.1 ? 7.3e-4 : 0.05)) {
+      const RailSample s = rail.sample(d);
+      REQUIRE(sample_finite(s));
+      CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), -e, 1e-9);
+      CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), up_before, 1e-9);
+      ++checked;
+    }
+    CHECK(checked > 100);
+  }
+
   TEST_CASE("rmf on a closed square in a vertical plane: corners turn minimally, no twist") {
     const RawPath raw = linear_path({{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}}, true);
     const BakedPath path = bake(raw);
