@@ -192,8 +192,9 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
       non_finite_ = true;
       return;
     }
-    if (!(scale > 0.0)) {
-      // A segment that does not move: one empty sub-interval, so lookups land on u = 0.
+    if (!(scale > 0.0) || !hodograph.resolved()) {
+      // A segment that does not move (or too small for its speed to be resolved in double): one
+      // empty sub-interval, so lookups land on u = 0.
       starts_.push_back(cumulative);
       lengths.push_back(0.0);
       u0s.push_back(0.0);

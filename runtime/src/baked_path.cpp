@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "detail/arc_length_quadrature.hpp"
+#include "detail/safe_norm.hpp"
 
 namespace pathrail {
 
@@ -18,17 +19,8 @@ double wrap_into(double x, double lo, double period) noexcept {
   return lo + r;
 }
 
-// |v|. Where the squares would underflow (components below about 1e-154: the sum loses its
-// digits) or overflow, it is taken of v scaled by its largest component, so a unit vector made with
-// it has length 1 at any magnitude; in between it is the plain formula (bit for bit as before).
-double norm(const glm::dvec3& v) {
-  const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
-  if (sum >= 1e-290 && sum <= 1e290) return std::sqrt(sum);
-  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-  if (!(m > 0.0) || !std::isfinite(m)) return std::sqrt(sum);
-  const glm::dvec3 w = v / m;
-  return m * std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
-}
+// |v| that keeps its digits at any magnitude (a unit vector made with it has length 1).
+double norm(const glm::dvec3& v) { return detail::safe_norm(v); }
 
 // Size of a segment's control polygon, the scale below which a derivative counts as zero.
 double control_extent(const BezierSegment& s) {

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "detail/safe_norm.hpp"
+
 
 namespace pathrail {
 
@@ -85,10 +87,17 @@ BezierSegment hermite_to_bezier(const glm::dvec3& p0, const glm::dvec3& p3, cons
 }
 
 // |d|^alpha for the Catmull-Rom knot spacing; sqrt(sqrt()) for 0.5 since it is correctly rounded.
+// Where |d|² would underflow (points closer than about 1e-145), |d| is taken scaled, so distinct
+// points never get a zero spacing (that divided the tangents by zero). Huge spacings are left to
+// overflow: the build refuses them.
 double knot_spacing(const glm::dvec3& a, const glm::dvec3& b, double alpha) {
   if (alpha == 0.0) return 1.0;
   const glm::dvec3 d = b - a;
   const double d2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  if (d2 < 1e-290) {
+    const double length = detail::safe_norm(d);
+    return alpha == 1.0 ? length : std::pow(length, alpha);
+  }
   if (alpha == 0.5) return std::sqrt(std::sqrt(d2));
   if (alpha == 1.0) return std::sqrt(d2);
   return std::pow(d2, 0.5 * alpha);

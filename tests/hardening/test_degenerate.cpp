@@ -345,6 +345,36 @@ TEST_SUITE("Degenerate") {
     }
   }
 
+  TEST_CASE("tiny coordinates (1e-100 to 1e-300): every kind builds, centripetal and chordal too, samples in bounds") {
+    // Below about 1e-154 the squares of a point difference underflow. The Catmull-Rom knot spacing
+    // |d|^alpha then came out 0 for distinct points and the tangents divided by it: the build
+    // refused such a path as overflowing. The arc length still underflows to 0 below about 1e-154
+    // (a rail on it holds its start, as on a zero-length path; README, "Precision").
+    pathrail_test::Random rng(4242);
+    for (double scale : {1e-100, 1e-160, 1e-200, 1e-300}) {
+      for (PathKind kind : kAllKinds) {
+        for (int variant = 0; variant < 3; ++variant) {
+          RawPath raw = pathrail_test::random_raw_path(rng, kind, 3, 6);
+          if (kind == PathKind::kCatmullRom && raw.times.empty()) {
+            raw.alpha = variant == 0 ? 0.5 : variant == 1 ? 1.0 : 0.25;
+            raw.alpha_given = true;
+          }
+          for (std::vector<glm::dvec3>* v : {&raw.points, &raw.tangents, &raw.in_tangents, &raw.out_tangents})
+            for (glm::dvec3& p : *v) p *= scale;
+          CAPTURE(scale);
+          CAPTURE(std::string(path_kind_name(kind)));
+          CAPTURE(raw.alpha);
+          Result<BakedPath> built = build_path(raw);
+          INFO(built.status().to_string());
+          REQUIRE(built.ok());
+          check_path_queries(*built, 1e-9 * scale);
+          if (scale >= 1e-100 && kind != PathKind::kStep) HARDENING_CHECK(built->length() > 0.0);
+          sample_every_mode(raw, *built, kind == PathKind::kStep ? TimingMode::kKeys : TimingMode::kSpeed, {0, 1, 0}, 4);
+        }
+      }
+    }
+  }
+
   TEST_CASE("markers at special and huge travelled distances: bounded answers, no hang") {
     // Unwrapped travel far beyond 2^53 laps cannot tell one lap from the next: the query must
     // still return (crossing nothing or filling the array), never loop.

@@ -26,16 +26,28 @@ double gauss_length(const Hodograph& h, double a, double b) noexcept {
   return half * sum;
 }
 
-double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth) noexcept {
+namespace {
+
+// The recursion of adaptive_length; `budget` counts the bisections left to the whole call.
+double adaptive_part(const Hodograph& h, double a, double b, double whole, double tolerance, int depth, int* budget) {
   const double mid = 0.5 * (a + b);
   const double left = gauss_length(h, a, mid), right = gauss_length(h, mid, b);
-  if (depth >= 30 || std::fabs(left + right - whole) <= tolerance) return left + right;
-  return adaptive_length(h, a, mid, left, tolerance, depth + 1) + adaptive_length(h, mid, b, right, tolerance, depth + 1);
+  if (depth >= 30 || *budget <= 0 || std::fabs(left + right - whole) <= tolerance) return left + right;
+  --*budget;
+  return adaptive_part(h, a, mid, left, tolerance, depth + 1, budget) +
+         adaptive_part(h, mid, b, right, tolerance, depth + 1, budget);
+}
+
+}  // namespace
+
+double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth) noexcept {
+  int budget = 4096;
+  return adaptive_part(h, a, b, whole, tolerance, depth, &budget);
 }
 
 double segment_arc_length(const BezierSegment& s, double relative_tolerance, double u0, double u1) noexcept {
-  if (!(u1 > u0)) return 0.0;
   const Hodograph h(s);
+  if (!(u1 > u0) || !h.resolved()) return 0.0;
   const double estimate = gauss_length(h, u0, u1);
   const glm::dvec3 chord = evaluate(s, u1) - evaluate(s, u0);
   const double scale = std::max(estimate, std::sqrt(chord.x * chord.x + chord.y * chord.y + chord.z * chord.z));

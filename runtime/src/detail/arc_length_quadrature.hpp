@@ -2,6 +2,7 @@
 // speed taken from the hodograph in power form (a handful of multiply-adds per evaluation).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "pathrail/bezier.hpp"
@@ -16,6 +17,15 @@ struct Hodograph {
     a = 3.0 * q0;
     b = 6.0 * (q1 - q0);
     c = 3.0 * (q0 - 2.0 * q1 + q2);
+  }
+  /// False when every coefficient is below 1e-140 in magnitude: the speed's squares are then
+  /// denormal or zero (a few significant digits at most), so a length cannot be integrated to any
+  /// relative tolerance, and the adaptive quadrature used to bisect to its depth cap everywhere (a
+  /// hang). Such a segment's arc length counts as 0, as for a segment that does not move.
+  bool resolved() const noexcept {
+    const double m = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z), std::fabs(b.x), std::fabs(b.y),
+                               std::fabs(b.z), std::fabs(c.x), std::fabs(c.y), std::fabs(c.z)});
+    return m >= 1e-140;
   }
   /// |p'(u)|.
   double speed(double u) const noexcept {
@@ -35,12 +45,13 @@ struct Hodograph {
 double gauss_length(const Hodograph& h, double a, double b) noexcept;
 
 /// Adaptive Gauss-Legendre over [a, b] to an absolute `tolerance`, starting from the 10-point
-/// estimate `whole` of the interval; depth-capped at 30, so it always ends.
+/// estimate `whole` of the interval; depth-capped at 30 and limited to 4096 bisections in all, so
+/// it ends quickly even where noise in the speed keeps the tolerance from being met anywhere.
 double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth = 0) noexcept;
 
 /// Length of the segment over [u0, u1] (0 <= u0 <= u1 <= 1), to `relative_tolerance` of the larger
-/// of the 10-point estimate and the chord (a near-cusp cannot hide the chord); a degenerate
-/// segment returns 0 at once.
+/// of the 10-point estimate and the chord (a near-cusp cannot hide the chord); a degenerate or
+/// unresolved segment (Hodograph::resolved) returns 0 at once.
 double segment_arc_length(const BezierSegment& s, double relative_tolerance, double u0 = 0.0, double u1 = 1.0) noexcept;
 
 }  // namespace pathrail::detail

@@ -1,0 +1,23 @@
+// |v| at any magnitude: the plain formula where the sum of squares is safe, and otherwise taken of
+// v scaled by its largest component, so that neither tiny (below about 1e-154) nor huge vectors
+// lose their length to underflow or overflow of the squares.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+namespace pathrail::detail {
+
+/// |v|; bit for bit the plain sqrt(x² + y² + z²) where that sum lies in [1e-290, 1e290].
+inline double safe_norm(const glm::dvec3& v) noexcept {
+  const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
+  if (sum >= 1e-290 && sum <= 1e290) return std::sqrt(sum);
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (!(m > 0.0) || !std::isfinite(m)) return std::sqrt(sum);
+  const glm::dvec3 w = v / m;
+  return m * std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+}
+
+}  // namespace pathrail::detail
