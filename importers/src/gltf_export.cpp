@@ -170,10 +170,15 @@ Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& opt
     const std::string where = "/rails/" + std::to_string(r);
     const double start = rail.start_time(), end = rail.start_time() + rail.duration();
     const bool clamp = rail.wrap() == WrapMode::kClamp;
-    // Samples the rail at motion time t; the very end of a looping rail is taken just before it
-    // wraps round (its motion's last value, as on a clamped rail).
+    // Samples the rail for a key at motion time t: at t rounded to float32, the time the key is
+    // written with, so a player reading the key gets the rail's value at that very time (near a
+    // cusp the orientation turns so fast that half a float ulp of time moved it by 0.01 rad: found
+    // by fuzz_export_roundtrip); kept inside the motion. The very end of a looping rail is taken
+    // just before it wraps round (its motion's last value, as on a clamped rail).
     const auto sample = [&](double t) {
-      const double at = (!clamp && t >= end && rail.duration() > 0.0) ? std::nextafter(end, -INFINITY) : t;
+      double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
+      at = std::min(std::max(at, start), end);
+      if (!clamp && at >= end && rail.duration() > 0.0) at = std::nextafter(end, -INFINITY);
       return set.sample(r, at);
     };
     const int node_index = static_cast<int>(doc["nodes"].size());

@@ -9,8 +9,10 @@
 //    translation matches the rail's position to float32 tolerance: 1e-6 of the positions' size
 //    plus the velocity times the float32 rounding of the time (the rail is also sampled one time
 //    ulp either side, as a STEP path or a rounding across a knot may take the neighbouring value);
-//  - at every rotation key time the imported rotation is the rail's (up to sign) within 1e-4 rad
-//    plus the angular velocity times the time rounding (same neighbourhood rule).
+//  - at every rotation key time the imported rotation is the rail's at that (float32) time, up to
+//    sign, within 1e-6 rad: the exporter samples at the rounded time it writes, so no allowance for
+//    time rounding is needed (near a cusp the angular velocity is unbounded and half a float ulp
+//    of time turned the frame by 0.01 rad).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -149,13 +151,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!comparable(t)) continue;
     sample_gltf_sampler(*rotation, true, t, value);
     const glm::dquat imported(value[3], value[0], value[1], value[2]);
-    double best = INFINITY, omega = 0.0;
-    for (double at : {t, t - time_slack(t), t + time_slack(t)}) {
-      const pathrail::RailSample s = baked.sample(at);
-      best = std::min(best, angle_between(s.transform.rotation, imported));
-      omega = std::max(omega, glm::length(s.angular_velocity));
-    }
-    FUZZ_CHECK(best <= 1e-4 + 4.0 * omega * time_slack(t));
+    FUZZ_CHECK(angle_between(baked.sample(t).transform.rotation, imported) <= 1e-6);
   }
   return 0;
 }
