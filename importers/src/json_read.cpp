@@ -378,7 +378,7 @@ class Reader {
       }
       const std::size_t p = found->second;
       if (!baked[p]) {
-        Result<BakedPath> built = build_path(out->paths[p]);
+        Result<BakedPath> built = build_path(out->paths[p], options_.build);
         if (!built.ok()) return nest(built.status(), child("/paths", p));
         baked[p].emplace(std::move(built).value());
       }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pathrail/path_builder.hpp"
 #include "pathrail/raw_path.hpp"
 #include "pathrail/raw_rail.hpp"
 #include "pathrail/status.hpp"
@@ -44,6 +45,11 @@ struct JsonReadOptions {
   std::size_t max_string_bytes = 65536;    ///< Bytes of any one string or object key.
   /// When true, an unknown field is an error (kUnsupported, "unknown field") instead of a warning.
   bool strict = false;
+  /// How the reader bakes each path a rail uses, to check the rail against it (keys within the
+  /// length, rotations per knot): pass the options the file's rails will be built with, so that
+  /// arc_length.max_table_entries bounds the reader's memory as it does the build's, and a path
+  /// the build would accept is not refused here (nor the reverse).
+  BuildOptions build;
 };
 
 /// Parses rail-file text. Locations are JSON pointers ("/rails/0/timing/speed"); syntax errors have
