@@ -1,6 +1,6 @@
-// |v| at any magnitude: the plain formula where the sum of squares is safe, and otherwise taken of
-// v scaled by its largest component, so that neither tiny (below about 1e-154) nor huge vectors
-// lose their length to underflow or overflow of the squares.
+// |v| and v / |v| at any magnitude: the plain formula where the sum of squares is safe, and
+// otherwise taken of v scaled by its largest component, so that neither tiny (below about 1e-154)
+// nor huge vectors lose their length to underflow or overflow of the squares.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +18,19 @@ inline double safe_norm(const glm::dvec3& v) noexcept {
   if (!(m > 0.0) || !std::isfinite(m)) return std::sqrt(sum);
   const glm::dvec3 w = v / m;
   return m * std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+}
+
+/// v / |v| at any magnitude (v non-zero and finite): where the squares are unsafe, v is first
+/// scaled by its largest component, since dividing by a denormal length (itself rounded to the
+/// denormal grid) gave vectors of length 0.97 (found by fuzz_builder_numerics). Bit for bit
+/// v / sqrt(x² + y² + z²) where that sum lies in [1e-290, 1e290].
+inline glm::dvec3 safe_unit(const glm::dvec3& v) noexcept {
+  const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
+  if (sum >= 1e-290 && sum <= 1e290) return v / std::sqrt(sum);
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (!(m > 0.0) || !std::isfinite(m)) return v / std::sqrt(sum);
+  const glm::dvec3 w = v / m;
+  return w / std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
 }
 
 }  // namespace pathrail::detail
