@@ -457,6 +457,10 @@ glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::
   // second-order one-sided difference from the side the sample is on, so a wrap never mixes the
   // frames on either side of a jump.
   h = std::min(h, 0.25 * duration_);
+  // A motion too short to difference (a step path over a denormal time step: h rounds to 0 and the
+  // quotient was 0/0, found by fuzz_builder_numerics) has no resolvable rate; above 1e-290 s the
+  // quotient of angles by h stays finite.
+  if (!(h >= 1e-290)) return glm::dvec3(0.0);
   const double d = m.direction;
   if (m.tau - h >= 0.0 && m.tau + h <= duration_) {
     return rotation_vector(rotation(h, h * d), rotation(-h, -h * d)) / (2.0 * h * d);

@@ -375,6 +375,17 @@ TEST_SUITE("Degenerate") {
     }
   }
 
+  TEST_CASE("a step path over a denormal time step: every rail mode samples finite, angular velocity included") {
+    // The motion lasts 4.9e-324 s: the angular velocity's difference step rounded to 0 and gave
+    // 0/0 (tests/regress/builder_numerics/step_denormal_duration_angular_velocity).
+    RawPath raw = path_of(PathKind::kStep, {{0, 0, 0}, {1, 2, 3}}, false);
+    raw.times = {0.0, std::numeric_limits<double>::denorm_min()};
+    Result<BakedPath> built = build_path(raw);
+    REQUIRE(built.ok());
+    const std::vector<RailSample> samples = sample_every_mode(raw, *built, TimingMode::kKeys, {0, 1, 0});
+    for (const RailSample& s : samples) HARDENING_CHECK(finite3(s.angular_velocity));
+  }
+
   TEST_CASE("markers at special and huge travelled distances: bounded answers, no hang") {
     // Unwrapped travel far beyond 2^53 laps cannot tell one lap from the next: the query must
     // still return (crossing nothing or filling the array), never loop.
