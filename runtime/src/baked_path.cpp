@@ -34,9 +34,12 @@ glm::dvec3 segment_direction(const BezierSegment& s, double u) {
   const double tiny = 1e-12 * control_extent(s);
   if (!(tiny > 0.0)) return glm::dvec3(0.0);
   const SegmentDerivatives d = evaluate_derivatives(s, u);
-  if (norm(d.d1) > tiny) return detail::safe_unit(d.d1);
-  if (norm(d.d2) > tiny) return (u >= 1.0 ? -1.0 : 1.0) * detail::safe_unit(d.d2);
-  if (norm(d.d3) > tiny) return detail::safe_unit(d.d3);
+  double length = norm(d.d1);
+  if (length > tiny) return detail::safe_unit(d.d1, length);
+  length = norm(d.d2);
+  if (length > tiny) return (u >= 1.0 ? -1.0 : 1.0) * detail::safe_unit(d.d2, length);
+  length = norm(d.d3);
+  if (length > tiny) return detail::safe_unit(d.d3, length);
   return glm::dvec3(0.0);
 }
 

@@ -11,7 +11,6 @@
 
 #include "detail/safe_norm.hpp"
 
-
 namespace pathrail {
 
 namespace {

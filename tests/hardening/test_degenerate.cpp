@@ -348,8 +348,9 @@ TEST_SUITE("Degenerate") {
   TEST_CASE("tiny coordinates (1e-100 to 1e-315): every kind builds, centripetal and chordal too, samples in bounds") {
     // Below about 1e-154 the squares of a point difference underflow. The Catmull-Rom knot spacing
     // |d|^alpha then came out 0 for distinct points and the tangents divided by it: the build
-    // refused such a path as overflowing. The arc length still underflows to 0 below about 1e-154
-    // (a rail on it holds its start, as on a zero-length path; README, "Precision").
+    // refused such a path as overflowing. A segment whose derivative coefficients are all below
+    // 1e-140 has no resolvable arc length and counts as length 0 (a rail on it holds its start, as
+    // on a zero-length path; README, "Degenerate geometry").
     pathrail_test::Random rng(4242);
     for (double scale : {1e-100, 1e-160, 1e-200, 1e-300, 1e-315}) {  // 1e-315: denormal points
       for (PathKind kind : kAllKinds) {

@@ -10,25 +10,29 @@
 
 namespace pathrail::detail {
 
+/// The largest |component| of v.
+inline double largest_component(const glm::dvec3& v) noexcept {
+  return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+}
+
 /// |v|; bit for bit the plain sqrt(x² + y² + z²) where that sum lies in [1e-290, 1e290].
 inline double safe_norm(const glm::dvec3& v) noexcept {
   const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
   if (sum >= 1e-290 && sum <= 1e290) return std::sqrt(sum);
-  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  const double m = largest_component(v);
   if (!(m > 0.0) || !std::isfinite(m)) return std::sqrt(sum);
   const glm::dvec3 w = v / m;
   return m * std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
 }
 
-/// v / |v| at any magnitude (v non-zero and finite): where the squares are unsafe, v is first
-/// scaled by its largest component, since dividing by a denormal length (itself rounded to the
-/// denormal grid) gave vectors of length 0.97 (found by fuzz_builder_numerics). Bit for bit
-/// v / sqrt(x² + y² + z²) where that sum lies in [1e-290, 1e290].
-inline glm::dvec3 safe_unit(const glm::dvec3& v) noexcept {
-  const double sum = v.x * v.x + v.y * v.y + v.z * v.z;
-  if (sum >= 1e-290 && sum <= 1e290) return v / std::sqrt(sum);
-  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-  if (!(m > 0.0) || !std::isfinite(m)) return v / std::sqrt(sum);
+/// v / |v| for a non-zero finite v whose safe_norm is `length` (the caller has it already). Where
+/// the length is out of the safe range, v is first scaled by its largest component, since dividing
+/// by a denormal length (itself rounded to the denormal grid) gave vectors of length 0.97 (found
+/// by fuzz_builder_numerics); in the range it is v / length, bit for bit.
+inline glm::dvec3 safe_unit(const glm::dvec3& v, double length) noexcept {
+  if (length >= 1e-145 && length <= 1e145) return v / length;
+  const double m = largest_component(v);
+  if (!(m > 0.0) || !std::isfinite(m)) return v / length;
   const glm::dvec3 w = v / m;
   return w / std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
 }
