@@ -6,3 +6,14 @@ target_compile_definitions(test_cli PRIVATE PATHRAIL_CLI="$<TARGET_FILE:pathrail
                                             PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data"
                                             PATHRAIL_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
 add_dependencies(test_cli pathrail)
+
+# Every CLI output on the shipped examples (exit code, stdout, stderr, every file written) byte for
+# byte against cli_outputs/expected/, recorded before the source restructuring; the cases and how to
+# regenerate the expectations are in cli_outputs/cases.txt. Runs from the repository root.
+if(NOT WIN32)
+  add_test(NAME cli_outputs_byte_identical
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs/run_cases.sh --root ${PROJECT_SOURCE_DIR}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/cli_outputs.work $<TARGET_FILE:pathrail>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_outputs_byte_identical PROPERTIES TIMEOUT 300)
+endif()
