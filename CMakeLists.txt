@@ -30,6 +30,7 @@ if(PATHRAIL_SANITIZE)
 endif()
 
 add_subdirectory(runtime)
+add_subdirectory(tools)
 if(PATHRAIL_BUILD_JSON)
   add_subdirectory(importers)
 endif()

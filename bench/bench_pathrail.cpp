@@ -31,8 +31,8 @@
 #include "fixtures.hpp"
 #include "kernels.hpp"
 #include "peers.hpp"
-#include "pathrail/batch_eval.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/batch_eval.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "reference.hpp"
 
 using namespace pathrail;

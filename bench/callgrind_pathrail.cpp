@@ -12,8 +12,8 @@
 
 #include "fixtures.hpp"
 #include "kernels.hpp"
-#include "pathrail/batch_eval.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/batch_eval.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 using namespace pathrail;
 using namespace pathrail_bench;

@@ -7,7 +7,7 @@
 #include <map>
 #include <memory>
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace pathrail_bench {
 

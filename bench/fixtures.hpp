@@ -10,8 +10,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "pathrail/baked_path.hpp"
-#include "pathrail/raw_path.hpp"
+#include "pathrail/path/baked_path.hpp"
+#include "pathrail/path/raw_path.hpp"
 
 namespace pathrail_bench {
 

@@ -11,7 +11,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "pathrail/batch_eval.hpp"
+#include "pathrail/path/batch_eval.hpp"
 
 namespace pathrail_bench {
 

@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "pathrail/baked_path.hpp"
+#include "pathrail/path/baked_path.hpp"
 
 namespace pathrail_bench {
 

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "pathrail/baked_path.hpp"
-#include "pathrail/bezier.hpp"
+#include "pathrail/path/baked_path.hpp"
+#include "pathrail/path/bezier.hpp"
 
 namespace pathrail_bench {
 

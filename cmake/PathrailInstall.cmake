@@ -2,7 +2,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(PATHRAIL_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/pathrail")
-set(_pathrail_targets pathrail_runtime)
+set(_pathrail_targets pathrail_runtime pathrail_tools)
 set(PATHRAIL_HAS_JSON FALSE)
 set(PATHRAIL_HAS_GLTF FALSE)
 if(TARGET pathrail_json)
@@ -19,7 +19,7 @@ install(TARGETS ${_pathrail_targets} EXPORT pathrailTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY runtime/include/pathrail DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY runtime/include/pathrail tools/include/pathrail DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(TARGET pathrail_json OR TARGET pathrail_gltf)
   install(DIRECTORY importers/include/pathrail DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()

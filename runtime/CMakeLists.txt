@@ -1,31 +1,39 @@
+# pathrail::runtime: what an engine samples every frame. Four areas, one target; headers point one
+# way (docs/architecture.md): core <- path <- motion <- rail. Authoring and analysis code is in
+# pathrail::tools (tools/), never here.
 add_library(pathrail_runtime
-  src/assert.cpp
-  src/status.cpp
-  src/names.cpp
-  src/raw_path.cpp
-  src/raw_rail.cpp
-  src/rail_check.cpp
-  src/basis.cpp
-  src/bezier.cpp
-  src/path_builder.cpp
-  src/baked_path.cpp
-  src/continuity.cpp
-  src/baked_rail.cpp
-  src/rail_batch.cpp
-  src/frames.cpp
-  src/transform.cpp
-  src/curves_1d.cpp
-  src/arc_length.cpp
-  src/bezier_export.cpp
-  src/forward_difference.cpp
-  src/flatten.cpp
-  src/subdivision_curve.cpp
-  src/svg.cpp
+  # core: status, assert, transform
+  src/core/assert.cpp
+  src/core/status.cpp
+  src/core/transform.cpp
+  # path: kinds, raw path, builder, baked path, arc length, Bézier
+  src/path/path_kind.cpp
+  src/path/raw_path.cpp
+  src/path/bezier.cpp
+  src/path/path_builder.cpp
+  src/path/baked_path.cpp
+  src/path/arc_length.cpp
+  src/path/bezier_export.cpp
+  src/path/batch_eval.cpp
   src/detail/arc_length_quadrature.cpp
-  src/batch_eval.cpp
-  src/nearest_point.cpp src/markers.cpp src/speed_profile.cpp
-  src/scurve_profile.cpp src/curvature_profile.cpp src/rail_profile.cpp
-  src/auto_dolly.cpp
+  # motion: speed profiles, nearest point and tracking, auto-dolly
+  src/motion/speed_profile.cpp
+  src/motion/scurve_profile.cpp
+  src/motion/curvature_profile.cpp
+  src/motion/rail_profile.cpp
+  src/motion/nearest_point.cpp
+  src/motion/auto_dolly.cpp
+  # rail: raw rail, rail builder, baked rail, rail set, frames, channels, markers, batch
+  src/rail/rail_modes.cpp
+  src/rail/raw_rail.cpp
+  src/rail/rail_check.cpp
+  src/rail/rail_builder.cpp
+  src/rail/baked_rail.cpp
+  src/rail/rail_set.cpp
+  src/rail/frames.cpp
+  src/rail/curves_1d.cpp
+  src/rail/markers.cpp
+  src/rail/rail_batch.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)
 set_target_properties(pathrail_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME pathrail_runtime)

@@ -27,8 +27,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pathrail/json.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/rail_check.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 
 namespace pathrail {
 

@@ -2,7 +2,7 @@
 // then sample a full transform every frame with a cursor (no allocation, thread-safe).
 #include <cstdio>
 
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 int main() {
   // 1. Keyframes: a centripetal Catmull-Rom path through four points.

@@ -16,6 +16,6 @@ add_executable(pathrail
   svg_export.cpp
   cmd_gltf.cpp
 )
-target_link_libraries(pathrail PRIVATE pathrail::json pathrail::gltf nlohmann_json::nlohmann_json)
+target_link_libraries(pathrail PRIVATE pathrail::tools pathrail::json pathrail::gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(pathrail PRIVATE PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data")
 pathrail_set_warnings(pathrail)

@@ -5,8 +5,8 @@
 #include "commands.hpp"
 #include "svg_export.hpp"
 #include "cmd_gltf.hpp"
-#include "pathrail/bezier_export.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/bezier_export.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace pathrail::cli {
 

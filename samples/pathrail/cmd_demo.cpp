@@ -6,12 +6,12 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "svg_export.hpp"
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/bezier_export.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/bezier_export.hpp"
 #include "sample_table.hpp"
 #include "cmd_gltf.hpp"
-#include "pathrail/continuity.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/tools/continuity.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 #ifndef PATHRAIL_SAMPLES_DATA
 #define PATHRAIL_SAMPLES_DATA "samples/data"

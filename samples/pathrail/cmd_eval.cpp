@@ -5,8 +5,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "pathrail/nearest_point.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/motion/nearest_point.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace pathrail::cli {
 

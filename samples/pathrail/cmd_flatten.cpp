@@ -5,8 +5,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "drawing_support.hpp"
-#include "pathrail/flatten.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/tools/flatten.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace pathrail::cli {
 

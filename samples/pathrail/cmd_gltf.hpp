@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 namespace pathrail::cli {
 

@@ -5,9 +5,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/continuity.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/tools/continuity.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "rail_support.hpp"
 #include "sample_table.hpp"
 

@@ -5,7 +5,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "drawing_support.hpp"
-#include "pathrail/subdivision_curve.hpp"
+#include "pathrail/tools/subdivision_curve.hpp"
 
 namespace pathrail::cli {
 

@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "cli_common.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/rail_check.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 
 namespace pathrail::cli {
 

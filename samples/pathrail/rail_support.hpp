@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "pathrail/raw_rail.hpp"
+#include "pathrail/rail/raw_rail.hpp"
 
 namespace pathrail::cli {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 namespace pathrail::cli {
 

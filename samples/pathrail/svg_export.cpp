@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace pathrail::cli {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
-#include "pathrail/svg.hpp"
+#include "pathrail/tools/svg.hpp"
 
 namespace pathrail::cli {
 

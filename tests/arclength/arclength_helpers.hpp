@@ -1,6 +1,6 @@
 #pragma once
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "quadrature_oracle.hpp"
 #include "test_helpers.hpp"
 

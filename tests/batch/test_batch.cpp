@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "pathrail/batch_eval.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/batch_eval.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

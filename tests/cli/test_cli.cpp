@@ -4,7 +4,7 @@
 
 #include "cli_runner.hpp"
 #include "pathrail/json.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
 namespace {

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "pathrail/auto_dolly.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/motion/auto_dolly.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/json.hpp"
 #include "test_helpers.hpp"
 

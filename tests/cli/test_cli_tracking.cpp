@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/json.hpp"
-#include "pathrail/nearest_point.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/motion/nearest_point.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

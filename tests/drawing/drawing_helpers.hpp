@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "pathrail/bezier.hpp"
+#include "pathrail/path/bezier.hpp"
 #include "random_paths.hpp"
 
 namespace drawing_test {

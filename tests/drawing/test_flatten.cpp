@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "drawing_helpers.hpp"
-#include "pathrail/flatten.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/tools/flatten.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 using namespace pathrail;
 using pathrail_test::Random;

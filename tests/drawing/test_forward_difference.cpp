@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "drawing_helpers.hpp"
-#include "pathrail/forward_difference.hpp"
+#include "pathrail/tools/forward_difference.hpp"
 
 using namespace pathrail;
 using pathrail_test::Random;

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "drawing_helpers.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/subdivision_curve.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/tools/subdivision_curve.hpp"
 
 using namespace pathrail;
 using pathrail_test::Random;

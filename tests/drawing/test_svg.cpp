@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "drawing_helpers.hpp"
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/svg.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/tools/svg.hpp"
 #include "xml_check.hpp"
 
 using namespace pathrail;

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace {
 

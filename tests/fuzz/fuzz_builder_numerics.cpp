@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace {

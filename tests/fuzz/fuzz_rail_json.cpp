@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/bezier_export.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/bezier_export.hpp"
 #include "pathrail/json.hpp"
 
 namespace {

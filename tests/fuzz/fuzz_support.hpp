@@ -16,7 +16,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-#include "pathrail/raw_path.hpp"
+#include "pathrail/path/raw_path.hpp"
 
 namespace fuzz {
 

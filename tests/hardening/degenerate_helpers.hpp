@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
 /// CHECK that reaches doctest only when it fails: the degenerate tests make millions of checks,

@@ -6,7 +6,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 
 namespace hardening {

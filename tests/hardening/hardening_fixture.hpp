@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "test_helpers.hpp"
 
 namespace hardening {

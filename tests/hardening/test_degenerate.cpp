@@ -8,11 +8,11 @@
 
 #include "degenerate_helpers.hpp"
 #include "hardening_fixture.hpp"
-#include "pathrail/batch_eval.hpp"
-#include "pathrail/flatten.hpp"
-#include "pathrail/markers.hpp"
-#include "pathrail/nearest_point.hpp"
-#include "pathrail/subdivision_curve.hpp"
+#include "pathrail/path/batch_eval.hpp"
+#include "pathrail/tools/flatten.hpp"
+#include "pathrail/rail/markers.hpp"
+#include "pathrail/motion/nearest_point.hpp"
+#include "pathrail/tools/subdivision_curve.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "hardening_fixture.hpp"
-#include "pathrail/batch_eval.hpp"
-#include "pathrail/forward_difference.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/batch_eval.hpp"
+#include "pathrail/tools/forward_difference.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 
 #if defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))

@@ -15,7 +15,7 @@
 #include <cstdio>
 
 #include "degenerate_helpers.hpp"
-#include "pathrail/batch_eval.hpp"
+#include "pathrail/path/batch_eval.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "hardening_fixture.hpp"
-#include "pathrail/rail_batch.hpp"
+#include "pathrail/rail/rail_batch.hpp"
 
 using namespace pathrail;
 using namespace hardening;

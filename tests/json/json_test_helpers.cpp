@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "pathrail/baked_path.hpp"
+#include "pathrail/path/baked_path.hpp"
 #include "pathrail/json.hpp"
 #include "test_helpers.hpp"
 

@@ -6,7 +6,8 @@
 #include <string>
 
 #include "json_test_helpers.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/motion/auto_dolly.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 using namespace pathrail;
 using namespace pathrail_test;

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "json_test_helpers.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "json_test_helpers.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/rail_check.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 
 using namespace pathrail;
 using namespace pathrail_test;

@@ -1,6 +1,6 @@
 // Basis matrices against the notes and against independent closed forms; conversions between
 // every pair of bases.
-#include "pathrail/basis.hpp"
+#include "pathrail/tools/basis.hpp"
 
 #include <cmath>
 #include <vector>

@@ -1,9 +1,9 @@
 // Cubic and degree-n Bézier evaluation, derivatives, de Casteljau split, degree elevation.
-#include "pathrail/bezier.hpp"
+#include "pathrail/path/bezier.hpp"
 
 #include <cmath>
 
-#include "pathrail/basis.hpp"
+#include "pathrail/tools/basis.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

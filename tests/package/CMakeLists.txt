@@ -1,18 +1,20 @@
 # Packaging and configuration checks, run as ctest tests.
 
 # Every public header compiles on its own as strict C++17.
-file(GLOB _public_headers CONFIGURE_DEPENDS
+file(GLOB_RECURSE _public_headers CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/runtime/include/pathrail/*.hpp
+     ${PROJECT_SOURCE_DIR}/tools/include/pathrail/*.hpp
      ${PROJECT_SOURCE_DIR}/importers/include/pathrail/*.hpp)
 set(_header_sources)
 foreach(header ${_public_headers})
-  get_filename_component(_name ${header} NAME_WE)
+  file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${header})
+  string(REGEX REPLACE "[/.]" "_" _name "${_name}")
   set(_source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${_name}.cpp)
   file(CONFIGURE OUTPUT ${_source} CONTENT "#include \"${header}\"\n#include \"${header}\"\n")
   list(APPEND _header_sources ${_source})
 endforeach()
 add_library(pathrail_header_check_cxx17 OBJECT ${_header_sources})
-target_link_libraries(pathrail_header_check_cxx17 PRIVATE pathrail::runtime)
+target_link_libraries(pathrail_header_check_cxx17 PRIVATE pathrail::runtime pathrail::tools doctest::doctest)
 target_include_directories(pathrail_header_check_cxx17 PRIVATE ${PROJECT_SOURCE_DIR}/importers/include)
 set_target_properties(pathrail_header_check_cxx17 PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 pathrail_set_warnings(pathrail_header_check_cxx17)

@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "pathrail/basis.hpp"
+#include "pathrail/tools/basis.hpp"
 
 using namespace pathrail;
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "pathrail/raw_path.hpp"
+#include "pathrail/path/raw_path.hpp"
 
 namespace oracle {
 

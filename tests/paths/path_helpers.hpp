@@ -3,7 +3,7 @@
 
 #include <initializer_list>
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
 inline pathrail::RawPath make_path(pathrail::PathKind kind, std::initializer_list<glm::dvec3> points, bool closed = false) {

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "path_helpers.hpp"
-#include "pathrail/continuity.hpp"
+#include "pathrail/tools/continuity.hpp"
 
 using namespace pathrail;
 

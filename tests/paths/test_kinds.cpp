@@ -7,7 +7,7 @@
 
 #include "oracles.hpp"
 #include "path_helpers.hpp"
-#include "pathrail/basis.hpp"
+#include "pathrail/tools/basis.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

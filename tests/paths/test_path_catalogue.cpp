@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "path_helpers.hpp"
-#include "pathrail/arc_length.hpp"
+#include "pathrail/path/arc_length.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

@@ -5,7 +5,7 @@
 
 #include "oracles.hpp"
 #include "path_helpers.hpp"
-#include "pathrail/continuity.hpp"
+#include "pathrail/tools/continuity.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;

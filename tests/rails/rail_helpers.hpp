@@ -14,8 +14,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
 namespace rails_test {

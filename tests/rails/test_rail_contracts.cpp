@@ -12,7 +12,7 @@
 #include <new>
 #include <thread>
 
-#include "pathrail/rail_batch.hpp"
+#include "pathrail/rail/rail_batch.hpp"
 #include "rail_helpers.hpp"
 
 namespace {

@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "pathrail/auto_dolly.hpp"
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/rail_check.hpp"
+#include "pathrail/motion/auto_dolly.hpp"
+#include "pathrail/motion/auto_dolly.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

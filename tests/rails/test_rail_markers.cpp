@@ -10,7 +10,7 @@
 #include <tuple>
 #include <vector>
 
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

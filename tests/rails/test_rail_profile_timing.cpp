@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/rail_profile.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/motion/rail_profile.hpp"
 #include "rail_helpers.hpp"
 
 using namespace pathrail;

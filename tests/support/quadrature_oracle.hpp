@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pathrail/bezier.hpp"
+#include "pathrail/path/bezier.hpp"
 
 namespace pathrail_test {
 

@@ -1,7 +1,7 @@
 // Seeded random paths for property tests, of every kind, valid by construction.
 #pragma once
 
-#include "pathrail/raw_path.hpp"
+#include "pathrail/path/raw_path.hpp"
 #include "test_helpers.hpp"
 
 namespace pathrail_test {

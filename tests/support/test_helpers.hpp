@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "pathrail/assert.hpp"
+#include "pathrail/core/assert.hpp"
 
 namespace pathrail_test {
 
@@ -71,4 +71,4 @@ inline std::string to_string(const glm::dvec3& v) {
   } while (false)
 
 // CHECK_QUAT_NEAR, CHECK_TRANSFORM_NEAR and CHECK_FRAMES_MATCH come from the public helpers.
-#include "pathrail/testing/doctest_checks.hpp"
+#include "pathrail/tools/doctest_checks.hpp"

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "pathrail/auto_dolly.hpp"
-#include "pathrail/baked_rail.hpp"
+#include "pathrail/motion/auto_dolly.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "random_paths.hpp"
 #include "tracking_helpers.hpp"
 

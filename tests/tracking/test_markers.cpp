@@ -5,7 +5,7 @@
 #include <tuple>
 #include <vector>
 
-#include "pathrail/markers.hpp"
+#include "pathrail/rail/markers.hpp"
 #include "tracking_helpers.hpp"
 
 using namespace pathrail;

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathrail/nearest_point.hpp"
+#include "pathrail/motion/nearest_point.hpp"
 #include "random_paths.hpp"
 #include "tracking_helpers.hpp"
 

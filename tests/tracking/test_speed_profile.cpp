@@ -3,7 +3,7 @@
 // end exactly at the duration they report.
 #include <cmath>
 
-#include "pathrail/speed_profile.hpp"
+#include "pathrail/motion/speed_profile.hpp"
 #include "test_helpers.hpp"
 
 using namespace pathrail;

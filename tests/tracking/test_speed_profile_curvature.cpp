@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include "pathrail/curvature_profile.hpp"
-#include "pathrail/path_builder.hpp"
-#include "pathrail/speed_profile.hpp"
+#include "pathrail/motion/curvature_profile.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/motion/speed_profile.hpp"
 #include "random_paths.hpp"
 #include "test_helpers.hpp"
 

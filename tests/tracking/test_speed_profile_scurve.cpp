@@ -4,7 +4,7 @@
 // reached exactly at the reported duration.
 #include <cmath>
 
-#include "pathrail/speed_profile.hpp"
+#include "pathrail/motion/speed_profile.hpp"
 #include "test_helpers.hpp"
 
 using namespace pathrail;

@@ -3,7 +3,7 @@
 // other leg becomes about as close.
 #include <cmath>
 
-#include "pathrail/nearest_point.hpp"
+#include "pathrail/motion/nearest_point.hpp"
 #include "random_paths.hpp"
 #include "tracking_helpers.hpp"
 

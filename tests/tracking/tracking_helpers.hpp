@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
 namespace tracking_test {

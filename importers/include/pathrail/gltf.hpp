@@ -25,11 +25,11 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-#include "pathrail/baked_rail.hpp"
-#include "pathrail/raw_path.hpp"
-#include "pathrail/raw_rail.hpp"
-#include "pathrail/status.hpp"
-#include "pathrail/transform.hpp"
+#include "pathrail/rail/rail_builder.hpp"
+#include "pathrail/path/raw_path.hpp"
+#include "pathrail/rail/raw_rail.hpp"
+#include "pathrail/core/status.hpp"
+#include "pathrail/core/transform.hpp"
 
 namespace pathrail {
 

@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "pathrail/path_builder.hpp"
-#include "pathrail/raw_path.hpp"
-#include "pathrail/raw_rail.hpp"
-#include "pathrail/status.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/path/raw_path.hpp"
+#include "pathrail/rail/raw_rail.hpp"
+#include "pathrail/core/status.hpp"
 
 namespace pathrail {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pathrail/bezier.hpp"
+#include "pathrail/path/bezier.hpp"
 
 namespace pathrail::detail {
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "pathrail/json.hpp"
-#include "pathrail/path_builder.hpp"
+#include "pathrail/path/path_builder.hpp"
 
 int main() {
   const char* text = R"({"pathrail": 1, "paths": [{"name": "line", "kind": "linear", "points": [[0, 0, 0], [3, 0, 0]]}]})";

@@ -1,0 +1,158 @@
+// BakedRail: a path plus how something moves along it (the rail file's rails), baked for sampling:
+// time -> wrapped time -> distance -> (segment, u) -> position, rotation, scale and camera values,
+// every channel through the same chain so they agree frame by frame. Immutable and move-only;
+// sampling is const, allocation-free, noexcept and thread-safe.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "pathrail/core/transform.hpp"
+#include "pathrail/path/baked_path.hpp"
+#include "pathrail/rail/curves_1d.hpp"
+#include "pathrail/rail/frames.hpp"
+#include "pathrail/rail/markers.hpp"
+#include "pathrail/rail/rail_modes.hpp"
+#include "pathrail/rail/raw_rail.hpp"
+
+namespace pathrail {
+
+class FollowTrack;  // motion/auto_dolly.hpp
+namespace detail {
+struct TimingCurves;  // the profile and follow timings a rail owns (rail builder, not installed)
+}  // namespace detail
+
+/// Everything one sample of a rail gives. Units: seconds, world units, radians.
+struct RailSample {
+  double time = 0.0;      ///< The requested time.
+  double distance = 0.0;  ///< Position on the path after wrapping, in [0, length].
+  Transform transform;    ///< Position, rotation (local forward axis along travel), scale.
+  double yfov = 0.8, znear = 0.1, zfar = 1000.0;  ///< Camera values (meaningful when has_camera()).
+  glm::dvec3 velocity{0.0};          ///< World units per second (zero while clamped or static).
+  glm::dvec3 angular_velocity{0.0};  ///< Radians per second, world axis times rate.
+};
+
+/// Caller-held state that makes frame-to-frame sampling O(1). One per camera and thread.
+struct RailCursor {
+  DistanceCursor distance;
+};
+
+class BakedRail {
+ public:
+  BakedRail() noexcept;
+  BakedRail(BakedRail&&) noexcept;
+  BakedRail& operator=(BakedRail&&) noexcept;
+  ~BakedRail();
+
+  const std::string& name() const noexcept { return name_; }
+  const BakedPath& path() const noexcept { return path_; }
+  bool has_camera() const noexcept { return has_camera_; }
+  WrapMode wrap() const noexcept { return wrap_; }
+  TimingMode timing_mode() const noexcept { return timing_mode_; }
+  /// When the motion begins, and how long it lasts (seconds): T of DESIGN.md §6.
+  double start_time() const noexcept { return start_; }
+  double duration() const noexcept { return duration_; }
+  /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.
+  int target_rail_index() const noexcept { return target_rail_; }
+  /// Follow timing (extension): the baked auto-dolly track (time -> unwrapped distance along this
+  /// rail's path; include motion/auto_dolly.hpp to query it) and the index of the rail it follows
+  /// within its set; an empty track and -1 for other timings.
+  const FollowTrack& follow_track() const noexcept;
+  int follow_rail_index() const noexcept { return follow_rail_; }
+
+  /// Rail time -> motion time in [0, duration()] by the wrap mode (clamp, loop: floor-modulo,
+  /// ping-pong: period 2T); *direction is +1, or -1 on ping-pong's way back. NaN gives 0;
+  /// infinite times clamp (clamp) or give 0 (loop, ping-pong).
+  double wrap_time(double time, double* direction = nullptr) const noexcept;
+
+  /// The rail's markers (rail-file `markers`), built on its path: knot markers at their knot's
+  /// distance. The set is closed (repeating every L, L stored as the seam 0) on a loop rail, even
+  /// on an open path (its end and start are one instant), and on a clamp rail of a closed path;
+  /// open on a ping-pong rail (a marker at L stays there: the far turn).
+  const MarkerSet& markers() const noexcept { return markers_; }
+  /// Unwrapped travel at `time`, in world units, what the marker queries take: clamp, the distance
+  /// along the path; loop, lap * L + distance (laps counted from the start, negative before it);
+  /// ping-pong, the phase distance of MarkerSet::crossed_ping_pong (lap * L + distance on the way
+  /// out, lap * L + L - distance on the way back). Non-decreasing in time when the timing is
+  /// (every timing but an overshooting cubic-bezier ease). NaN for NaN; +-inf for +-inf on loop and
+  /// ping-pong (no crossings), the held ends on clamp. A rail of zero duration stays at 0.
+  double travel(double time) const noexcept;
+  /// The markers crossed while travel goes from `from` to `to` (values of travel()), by the wrap
+  /// mode: MarkerSet::crossed, or crossed_ping_pong on a ping-pong rail. Half-open: a marker fires
+  /// on arrival, so splitting one interval into frames fires the same markers in the same order.
+  /// In travel order, into the caller's out[0 .. capacity); when not complete, call again with
+  /// from = resume_from. No allocation.
+  CrossingQuery crossed_travel(double from, double to, MarkerCrossing* out, std::size_t capacity) const noexcept;
+  /// The markers crossed between rail times t0 and t1 (t0 < t1 for forward time):
+  /// crossed_travel(travel(t0), travel(t1), ...). Resume with crossed_travel(resume_from, travel(t1)).
+  CrossingQuery crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept;
+
+  /// Samples at `time`. `target_position` is where a look-at rail with a target_rail looks (pass
+  /// the target rail's position at the same time); the angular velocity then treats that point as
+  /// still. RailSet::sample follows the target rail instead, its motion included. Never allocates.
+  /// Velocities are zero outside the motion of a clamp rail and at a NaN or infinite time. The
+  /// angular velocity is a central difference of the rotation over +-1e-4 max(1, T) of motion time,
+  /// one-sided (second order) where that would cross a wrap seam or an end (from the side the
+  /// sample is on: a loop at the start, ping-pong at T arriving).
+  RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr) const noexcept;
+
+  /// Position only (what a target rail provides to the rail that looks at it).
+  glm::dvec3 position_at(double time) const noexcept;
+
+ private:
+  friend class RailBuilderAccess;
+  friend class RailSet;
+  struct Motion {
+    double tau = 0.0;        // motion time in [0, T] (wrap_time)
+    double direction = 1.0;  // +1, or -1 on ping-pong's way back
+    bool moving = false;     // inside the motion (not held by clamp) at a finite time
+  };
+  struct Placement {
+    SegmentLocation at;
+    double distance = 0.0;
+    double speed = 0.0;  // d distance / d time (0 in keys timing), signed by direction
+    glm::dvec3 position{0.0};  // of `at`, evaluated once for every channel
+    glm::dvec3 tangent{0.0};   // unit tangent at `at` (zero on a path that never moves)
+  };
+  Motion motion(double time) const noexcept;
+  double follow_travel(double time) const noexcept;  // travel() of a kFollow rail
+  Placement place(const Motion& m, RailCursor* cursor) const noexcept;
+  glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
+  glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
+  RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
+
+  std::string name_;
+  BakedPath path_;
+  TimingMode timing_mode_ = TimingMode::kKeys;
+  WrapMode wrap_ = WrapMode::kClamp;
+  double start_ = 0.0;     // motion start time
+  double duration_ = 0.0;  // T
+  double speed_ = 0.0;
+  Ease ease_;
+  MonotoneCubic distance_keys_;
+  double key_offset_ = 0.0;  // first distance key time (motion time 0)
+  // kProfile timing (motion time -> distance, rest to rest) and kFollow timing (rail time
+  // start_ + tau -> unwrapped distance): whole-path curves of the motion area, held behind a
+  // pointer so this header does not pull in their machinery. Null for the other timings.
+  std::unique_ptr<const detail::TimingCurves> timing_curves_;
+  int follow_rail_ = -1;     // kFollow timing: index of the followed rail in the set
+  RailOrientation orientation_;
+  int target_rail_ = -1;
+  RotationMinimizingFrames rmf_;
+  std::vector<glm::dquat> rotations_;  // keys mode: normalized, one hemisphere
+  std::vector<glm::dquat> squad_inner_;  // keys mode, cubic: Shoemake's inner quadrangle points
+  KeyCurve<double> roll_;
+  KeyCurve<glm::dvec3> scale_;
+  KeyCurve<double> yfov_;
+  bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false;
+  bool has_camera_ = false;
+  RailCamera camera_;
+  MarkerSet markers_;
+};
+
+}  // namespace pathrail

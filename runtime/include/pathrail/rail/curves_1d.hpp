@@ -1,0 +1,58 @@
+// One-dimensional curves used by rails: easing functions, the monotone cubic of distance keys, and
+// the C1 key interpolation (Hermite with three-point Bessel slopes) of roll, scale and yfov keys.
+#pragma once
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "pathrail/rail/raw_rail.hpp"
+
+namespace pathrail {
+
+/// The ease at x: x clamped to [0, 1]; exact 0 at 0 and 1 at 1. linear x; smoothstep 3x^2 - 2x^3;
+/// CSS cubic-bezier(x1, y1, x2, y2): solved for the curve parameter by Newton with a bisection
+/// safeguard to 1e-14, then y of it.
+double ease_value(const Ease& ease, double x) noexcept;
+/// d ease / dx at x (for velocities), x clamped to [0, 1]; at an end where the cubic-bezier's
+/// derivatives both vanish, their limit (so ease-in's slope at 1 is not 0); infinite where the
+/// curve is vertical.
+double ease_slope(const Ease& ease, double x) noexcept;
+
+/// Fritsch-Carlson monotone cubic through (x, y) keys with x strictly increasing: never overshoots,
+/// so non-decreasing y gives a non-decreasing curve. Outside the keys it holds the end values.
+class MonotoneCubic {
+ public:
+  MonotoneCubic() = default;
+  explicit MonotoneCubic(const std::vector<std::pair<double, double>>& keys);
+  double value(double x) const noexcept;
+  double slope(double x) const noexcept;
+  bool empty() const noexcept { return x_.empty(); }
+
+ private:
+  std::size_t interval(double x) const noexcept;
+  std::vector<double> x_, y_, m_;
+};
+
+/// Cubic Hermite through (x, value) keys with three-point (Bessel) slopes at interior keys and zero
+/// slope at the first and last keys; with `period` > 0 (a closed path's length) the keys repeat
+/// every period and the slopes are periodic too. C1. Outside the keys (open) it holds the end
+/// values; one key gives a constant; NaN or infinite x gives the first key's value. Works on any value type with + and scalar * (double, dvec3).
+template <typename T>
+class KeyCurve {
+ public:
+  KeyCurve() = default;
+  KeyCurve(const std::vector<std::pair<double, T>>& keys, double period);
+  T value(double x) const noexcept;
+  bool empty() const noexcept { return x_.empty(); }
+
+ private:
+  std::vector<double> x_;
+  std::vector<T> y_, m_;
+  double period_ = 0.0;
+};
+
+extern template class KeyCurve<double>;
+extern template class KeyCurve<glm::dvec3>;
+
+}  // namespace pathrail

@@ -1,0 +1,144 @@
+// RawRail: how something moves along a path (DESIGN.md §6 "rails"): timing, wrap, orientation,
+// roll, scale and camera. Plain data, as authored; validate() checks what it can without the path.
+// What needs the path (distances within its length, a step path taking only `keys` timing, one
+// rotation key per knot) is checked by validate_rail_against_path() in rail_check.hpp.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "pathrail/core/status.hpp"
+#include "pathrail/rail/rail_modes.hpp"
+
+namespace pathrail {
+
+/// An easing curve mapping the fraction of time to the fraction of distance.
+struct Ease {
+  enum class Kind { kLinear, kSmoothstep, kCubicBezier };
+  Kind kind = Kind::kLinear;
+  /// CSS cubic-bezier(x1, y1, x2, y2) control values; x1 and x2 in [0, 1]. Used by kCubicBezier.
+  std::array<double, 4> bezier{0.0, 0.0, 1.0, 1.0};
+  /// The name it was written with ("ease-in", "linear"...), or empty for an explicit [x1,y1,x2,y2].
+  /// The writer writes the name when it is a named cubic ease whose values match `bezier` exactly,
+  /// else the four numbers; kLinear and kSmoothstep are always written by name.
+  std::string name = "linear";
+};
+
+/// Parses an ease name (linear, smoothstep, ease-in, ease-out, ease-in-out); false when unknown
+/// (then *out is unchanged). The named cubic eases are CSS's: ease-in = cubic-bezier(.42, 0, 1, 1),
+/// ease-out = (0, 0, .58, 1), ease-in-out = (.42, 0, .58, 1). Sets kind, bezier and name.
+bool parse_ease_name(const std::string& name, Ease* out) noexcept;
+
+struct RailTiming {
+  TimingMode mode = TimingMode::kKeys;
+  double speed = 0.0;      ///< World units per second, > 0 (kSpeed).
+  double duration = 0.0;   ///< Seconds, > 0 (kDuration).
+  Ease ease;               ///< kDuration.
+  std::vector<std::pair<double, double>> distance_keys;  ///< (seconds, distance), >= 2 keys (kDistanceKeys).
+  // kProfile (extension): a trapezoid (max_speed, max_acceleration), an S-curve with max_jerk, or a
+  // curvature-limited profile with max_lateral_acceleration (not both of the optional two).
+  double max_speed = 0.0;         ///< World units / s, > 0 (kProfile).
+  double max_acceleration = 0.0;  ///< World units / s^2 along the path, > 0 (kProfile).
+  bool has_max_jerk = false;
+  double max_jerk = 0.0;          ///< World units / s^3, > 0, when has_max_jerk (S-curve).
+  bool has_max_lateral_acceleration = false;
+  double max_lateral_acceleration = 0.0;  ///< v^2 kappa limit, world units / s^2, > 0, when has_... .
+  // kFollow (extension, issue 7): the distance along this rail's path follows the projection of
+  // `target_rail`'s position at the same time, smoothed by a critically damped spring (AutoDolly),
+  // baked by bake_follow_track() over the target's motion at `rate` Hz. Start and duration are the
+  // target's; `start` is not used. max_speed (above) is the optional speed cap (has_max_speed).
+  std::string target_rail;      ///< Name of the rail followed; non-empty, not this rail (kFollow).
+  double smoothing_time = 0.25; ///< Seconds, finite and >= 0 (kFollow; 0 = no smoothing; required in files).
+  bool has_max_speed = false;   ///< kFollow: max_speed given (else no cap).
+  bool has_rate = false;
+  double rate = 120.0;          ///< Hz of the bake, finite and > 0 (kFollow; 120 when not given).
+  bool has_window = false;
+  double window = 0.0;          ///< Tracker window, world units, finite and >= 0 (kFollow; 0 = its default).
+  double start = 0.0;      ///< Seconds: when the motion begins (kSpeed, kDuration, kProfile; also kKeys/kDistanceKeys offsets).
+  bool start_given = false;  ///< True when the file had `start` (the writer then writes it back).
+};
+
+struct RailOrientation {
+  OrientationMode mode = OrientationMode::kRmf;
+  glm::dvec3 up{0.0, 1.0, 0.0};   ///< World up hint; non-zero.
+  ForwardAxis forward = ForwardAxis::kNegZ;
+  // look-at
+  bool has_target = false;
+  glm::dvec3 target{0.0};         ///< World point (kLookAt with a fixed target).
+  std::string target_rail;        ///< Or another rail's name, sampled at the same time.
+  // keys
+  /// One unit quaternion per knot (kKeys); on a closed path the last (back at point 0) must be the
+  /// same rotation as the first (q or -q, within 1e-6 per component after normalizing). Files store
+  /// [x, y, z, w]; glm::dquat's constructor takes (w, x, y, z).
+  std::vector<glm::dquat> rotations;
+  RotationInterpolation interpolation = RotationInterpolation::kSlerp;
+};
+
+struct RailCamera {
+  double yfov = 0.8;    ///< Radians, in (0, pi).
+  double znear = 0.1;   ///< World units, > 0.
+  double zfar = 1000;   ///< World units, > znear.
+  std::vector<std::pair<double, double>> yfov_keys;  ///< (distance, radians).
+};
+
+/// A named marker on a rail's path (rail-file `markers`, an extension of DESIGN.md §6): either at a
+/// distance along the path or at a knot. Baked into the rail's MarkerSet (markers.hpp).
+struct RailMarker {
+  std::string name;  ///< Non-empty; need not be unique (crossings report the marker's index).
+  /// World units along the path, in [0, L] (used when `key` is empty). On a closed path L is the
+  /// seam, the same place as 0.
+  double distance = 0.0;
+  /// Knot index in [0, segments]: the marker sits at that knot's cumulative distance. The file
+  /// keeps it as a key (the writer writes `key`, not the distance).
+  std::optional<std::size_t> key;
+};
+
+struct RawRail {
+  std::string name;
+  std::string path;  ///< Name of the path it follows.
+  RailTiming timing;
+  WrapMode wrap = WrapMode::kClamp;
+  RailOrientation orientation;
+  std::vector<std::pair<double, double>> roll;  ///< (distance, radians), distances strictly increasing.
+  std::vector<std::pair<double, glm::dvec3>> scale;  ///< (distance, [sx, sy, sz]).
+  bool has_camera = false;  ///< True when the rail has a `camera` object (the sampler then outputs yfov).
+  RailCamera camera;
+  std::vector<RailMarker> markers;  ///< Optional, in file order (extension; see RailMarker).
+
+  /// Checks every rule that does not need the path, in this order (first failure returned; the
+  /// location is relative to the rail, e.g. "timing/speed", "roll/3/0"):
+  ///  1. `name` and `path` non-empty (kMissingField);
+  ///  2. timing: `start` finite; kSpeed: speed finite and > 0; kDuration: duration finite and > 0,
+  ///     a kCubicBezier ease finite with x1, x2 in [0, 1] ("timing/ease/0" or "/2"); kDistanceKeys:
+  ///     at least 2 keys (kTooFewPoints), finite, t strictly increasing (kNotIncreasing at
+  ///     "timing/keys/I/0"), d >= 0 (kOutOfRange) and non-decreasing ("timing/keys/I/1");
+  ///     kProfile: max_speed, max_acceleration (and max_jerk, max_lateral_acceleration when given)
+  ///     finite (kNotFinite) and > 0 (kOutOfRange) at "timing/max_speed" etc.; max_jerk with
+  ///     max_lateral_acceleration is kUnsupported at "timing/max_jerk"; kFollow: target_rail
+  ///     non-empty (kMissingField) and not this rail (kUnresolvedName) at "timing/target_rail",
+  ///     smoothing_time finite and >= 0, max_speed (when given) and rate (when given) finite and > 0,
+  ///     window (when given) finite and >= 0 (kNotFinite / kOutOfRange at "timing/<field>");
+  ///  3. orientation: `up` finite and non-zero; kLookAt: exactly one of `target` (has_target, finite)
+  ///     and `target_rail` (kMissingField at "orientation/target" when neither, kUnsupported at
+  ///     "orientation/target_rail" when both), and target_rail != name (kUnresolvedName); kKeys: at
+  ///     least one rotation (kMissingField), each finite ("orientation/rotations/I/K", K in file order
+  ///     x, y, z, w) and of length 1 within 1e-3 (kOutOfRange; they are normalized when baked);
+  ///  4. roll, scale (and camera yfov_keys): finite, distances >= 0 and strictly increasing;
+  ///  5. with has_camera: yfov in (0, pi), znear > 0, zfar > znear, yfov_keys values in (0, pi);
+  ///  6. markers: a non-empty name (kMissingField at "markers/I/name"); without a key, a finite
+  ///     distance (kNotFinite) >= 0 (kOutOfRange at "markers/I/distance").
+  /// Fields that do not belong to the modes in use (e.g. `speed` in kKeys timing) are not checked.
+  /// The path-dependent rules (distances <= L, one rotation per knot, step paths) are in
+  /// validate_rail_against_path() (rail_check.hpp). Whether target_rail names an existing rail is
+  /// the reader's check (it needs the other rails).
+  Status validate() const;
+};
+
+}  // namespace pathrail

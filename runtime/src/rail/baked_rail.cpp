@@ -1,0 +1,328 @@
+#include "pathrail/rail/baked_rail.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/quat_math.hpp"
+#include "detail/vec_math.hpp"
+#include "rail/timing_curves.hpp"
+
+namespace pathrail {
+
+namespace {
+
+using detail::norm;
+using detail::normalized;
+using detail::quat_log;
+using detail::slerp_short;
+
+// Wraps x into [0, period) by floor-modulo.
+double floor_mod(double x, double period) {
+  double r = x - period * std::floor(x / period);
+  if (!(r < period) || r < 0.0) r = 0.0;
+  return r;
+}
+
+const FollowTrack kNoFollowTrack;
+
+}  // namespace
+
+BakedRail::BakedRail() noexcept = default;
+BakedRail::BakedRail(BakedRail&&) noexcept = default;
+BakedRail& BakedRail::operator=(BakedRail&&) noexcept = default;
+BakedRail::~BakedRail() = default;
+
+const FollowTrack& BakedRail::follow_track() const noexcept {
+  return timing_curves_ ? timing_curves_->follow : kNoFollowTrack;
+}
+
+double BakedRail::wrap_time(double time, double* direction) const noexcept {
+  if (direction) *direction = 1.0;
+  const double t = time - start_;
+  const double T = duration_;
+  if (std::isnan(t) || !(T > 0.0)) return 0.0;
+  switch (wrap_) {
+    case WrapMode::kClamp: return std::clamp(t, 0.0, T);
+    case WrapMode::kLoop: return std::isfinite(t) ? floor_mod(t, T) : 0.0;
+    case WrapMode::kPingPong: {
+      if (!std::isfinite(t)) return 0.0;
+      const double m = floor_mod(t, 2.0 * T);
+      if (m <= T) return m;
+      if (direction) *direction = -1.0;
+      return 2.0 * T - m;
+    }
+  }
+  return 0.0;
+}
+
+namespace {
+
+// t = lap * T + r with lap an integer and r in [0, T), decomposed here (not by wrap_time) so that
+// the lap and the time into it agree even where t / T rounds across an integer. T > 0, t finite.
+void split_period(double t, double T, double* lap, double* r) noexcept {
+  *lap = std::floor(t / T);
+  *r = t - *lap * T;
+  if (*r < 0.0) *r = 0.0;
+  if (*r >= T) {
+    *lap += 1.0;
+    *r = 0.0;
+  }
+}
+
+}  // namespace
+
+double BakedRail::travel(double time) const noexcept {
+  if (std::isnan(time)) return time;
+  if (timing_mode_ == TimingMode::kFollow) return follow_travel(time);
+  const double T = duration_;
+  const double L = path_.length();
+  auto distance_at = [&](double tau) {
+    // speed * (L / speed) can round below L; the motion's end is the path's end, so that a marker
+    // there fires.
+    if (timing_mode_ == TimingMode::kSpeed && tau >= T) return L;
+    Motion m;
+    m.tau = tau;
+    return place(m, nullptr).distance;
+  };
+  const double t = time - start_;
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return distance_at(wrap_time(time));
+  if (!std::isfinite(t)) return t;
+  // Each lap's travel stays within [lap L, (lap+1) L] computed as MarkerSet computes marker
+  // positions, so travel never steps back at a lap change.
+  double lap = 0.0, r = 0.0;
+  split_period(t, T, &lap, &r);
+  const bool back = wrap_ == WrapMode::kPingPong && std::fmod(lap, 2.0) != 0.0;
+  const double d = std::clamp(distance_at(back ? T - r : r), 0.0, L);
+  const double lo = lap * L, hi = (lap + 1.0) * L;
+  return std::clamp(lo + (back ? L - d : d), lo, hi);
+}
+
+double BakedRail::follow_travel(double time) const noexcept {
+  // The follow track's unwrapped distance (laps of a closed path counted, and the dolly may go
+  // backward). Loop: each period adds a whole number of laps P, the one nearest the period's net
+  // travel, so travel modulo L stays the sampled distance and the restart at each period counts as
+  // the short move it is; ping-pong (open paths only, where the track stays in [0, L]): the way
+  // back retraces the way out, as a phase of MarkerSet::crossed_ping_pong (lap L + d out,
+  // lap L + L - d back).
+  const double T = duration_;
+  const double t = time - start_;
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return timing_curves_->follow.distance(start_ + wrap_time(time));
+  if (!std::isfinite(t)) return t;
+  double lap = 0.0, r = 0.0;
+  split_period(t, T, &lap, &r);
+  const double L = path_.length();
+  if (wrap_ == WrapMode::kLoop) {
+    const double net = timing_curves_->follow.distance(start_ + T) - timing_curves_->follow.distance(start_);
+    const double period = L > 0.0 ? L * std::round(net / L) : 0.0;
+    return lap * period + timing_curves_->follow.distance(start_ + r);
+  }
+  const bool back = std::fmod(lap, 2.0) != 0.0;
+  const double d = std::clamp(timing_curves_->follow.distance(start_ + (back ? T - r : r)), 0.0, L);
+  return lap * L + (back ? L - d : d);
+}
+
+CrossingQuery BakedRail::crossed_travel(double from, double to, MarkerCrossing* out,
+                                        std::size_t capacity) const noexcept {
+  return wrap_ == WrapMode::kPingPong ? markers_.crossed_ping_pong(from, to, out, capacity)
+                                      : markers_.crossed(from, to, out, capacity);
+}
+
+CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept {
+  return crossed_travel(travel(t0), travel(t1), out, capacity);
+}
+
+BakedRail::Motion BakedRail::motion(double time) const noexcept {
+  Motion m;
+  m.tau = wrap_time(time, &m.direction);
+  // Moving only inside the motion's span (a clamped rail before its start or after its end holds),
+  // and only at a finite time.
+  const double local = time - start_;
+  m.moving = duration_ > 0.0 && std::isfinite(local) &&
+             (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+  return m;
+}
+
+BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
+  const double tau = m.tau;
+  Placement p;
+  const double L = path_.length();
+  double rate = 0.0;
+  switch (timing_mode_) {
+    case TimingMode::kKeys: {
+      p.at = path_.locate_time(path_.start_time() + tau);
+      // A closed path locates its end time at its start; the distance there is L (the end), as
+      // the other timings give.
+      p.distance = path_.closed() && duration_ > 0.0 && tau >= duration_ ? L : path_.distance_of(p.at);
+      p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
+      p.position = path_.position(p.at);
+      p.tangent = path_.unit_tangent(p.at);
+      return p;
+    }
+    case TimingMode::kSpeed:
+      // At the end exactly L: speed * (L / speed) can round to one ulp short of it.
+      p.distance = tau >= duration_ ? L : std::min(speed_ * tau, L);
+      rate = speed_;
+      break;
+    case TimingMode::kDuration: {
+      const double x = duration_ > 0.0 ? tau / duration_ : 0.0;
+      p.distance = L * ease_value(ease_, x);
+      rate = duration_ > 0.0 ? L / duration_ * ease_slope(ease_, x) : 0.0;
+      break;
+    }
+    case TimingMode::kDistanceKeys:
+      p.distance = std::clamp(distance_keys_.value(key_offset_ + tau), 0.0, L);
+      rate = distance_keys_.slope(key_offset_ + tau);
+      break;
+    case TimingMode::kProfile:
+      p.distance = std::min(timing_curves_->profile.distance(tau), L);
+      rate = timing_curves_->profile.speed(tau);
+      break;
+    case TimingMode::kFollow:
+      // The track is in rail time; motion time 0 is the target's start. On a closed path the
+      // distance is folded onto [0, L) (travel() keeps the unwrapped one).
+      p.distance = std::clamp(timing_curves_->follow.path_distance(start_ + tau), 0.0, L);
+      rate = timing_curves_->follow.speed(start_ + tau);
+      break;
+  }
+  p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
+  p.speed = m.moving ? rate * m.direction : 0.0;
+  p.position = path_.position(p.at);
+  p.tangent = path_.unit_tangent(p.at);
+  return p;
+}
+
+glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
+  const ForwardAxis axis = orientation_.forward;
+  glm::dquat q(1.0, 0.0, 0.0, 0.0);
+  const glm::dvec3& position = p.position;
+  const glm::dvec3& tangent = p.tangent;
+  const bool has_tangent = tangent != glm::dvec3(0.0);
+  auto rmf_normal = [&] { return rmf_.normal_at(p.at, p.distance, position, tangent); };
+  switch (orientation_.mode) {
+    case OrientationMode::kRmf:
+      if (has_tangent) q = frame_rotation(tangent, rmf_normal(), axis);
+      break;
+    case OrientationMode::kTangent:
+      if (has_tangent) {
+        // Where the tangent is parallel to up, the rotation-minimizing frame's up is used.
+        const glm::dvec3 up = perpendicular_up(tangent, orientation_.up, rmf_normal());
+        q = frame_rotation(tangent, up, axis);
+      }
+      break;
+    case OrientationMode::kLookAt: {
+      const glm::dvec3 aim = (target ? *target : orientation_.target) - position;
+      const double length = norm(aim);
+      // Looking at a point it stands on, the rail looks along its tangent instead.
+      glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
+      if (forward == glm::dvec3(0.0)) break;
+      const glm::dvec3 fallback = has_tangent ? rmf_normal() : glm::dvec3(0, 0, 1);
+      q = frame_rotation(forward, perpendicular_up(forward, orientation_.up, fallback), axis);
+      break;
+    }
+    case OrientationMode::kKeys: {
+      const std::size_t i = p.at.segment;
+      if (rotations_.empty()) break;
+      if (rotations_.size() == 1 || path_.segment_count() == 0) {
+        q = rotations_[0];
+        break;
+      }
+      const glm::dquat& a = rotations_[i];
+      const glm::dquat& b = rotations_[i + 1];
+      const double u = p.at.u;
+      if (u <= 0.0) q = a;
+      else if (u >= 1.0) q = b;
+      else if (squad_inner_.empty()) q = slerp_short(a, b, u);
+      else q = slerp_short(slerp_short(a, b, u), slerp_short(squad_inner_[i], squad_inner_[i + 1], u), 2.0 * u * (1.0 - u));
+      break;
+    }
+  }
+  if (has_roll_) {
+    const double roll = roll_.value(p.distance);
+    if (roll != 0.0) {
+      const glm::dvec3 forward_world = q * forward_axis_vector(axis);
+      q = normalized(glm::angleAxis(roll, forward_world) * q);
+    }
+  }
+  return q;
+}
+
+glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::dvec3* target,
+                                       const BakedRail* target_rail) const noexcept {
+  // The rotation at motion time m.tau + dtau, with the target (if it moves) at time + dt.
+  auto rotation = [&](double dtau, double dt) {
+    Motion shifted = m;
+    shifted.tau = m.tau + dtau;
+    const Placement p = place(shifted, nullptr);
+    if (target_rail) {
+      const glm::dvec3 moving_target = target_rail->position_at(time + dt);
+      return orientation(p, &moving_target);
+    }
+    return orientation(p, target);
+  };
+  // Rotation vector of b a^-1 (world axis times angle).
+  auto rotation_vector = [](const glm::dquat& b, const glm::dquat& a) {
+    glm::dquat d = normalized(b * glm::conjugate(a));
+    if (d.w < 0.0) d = -d;
+    const glm::dquat l = quat_log(d);  // half the rotation angle times the axis
+    return glm::dvec3(l.x, l.y, l.z) * 2.0;
+  };
+  double h = 1e-4 * std::max(1.0, duration_);
+  if (!m.moving) {
+    // The rail holds still; only a target rail's motion can turn it. Central difference in time.
+    if (!target_rail) return glm::dvec3(0.0);
+    return rotation_vector(rotation(0.0, h), rotation(0.0, -h)) / (2.0 * h);
+  }
+  // d rotation / d time = d rotation / d tau * direction. A central difference over tau +- h where
+  // it fits in [0, T]; at the ends (a wrap seam, a clamp end, ping-pong's turning points) a
+  // second-order one-sided difference from the side the sample is on, so a wrap never mixes the
+  // frames on either side of a jump.
+  h = std::min(h, 0.25 * duration_);
+  // A motion too short to difference (a step path over a denormal time step: h rounds to 0 and the
+  // quotient was 0/0, found by fuzz_builder_numerics) has no resolvable rate; above 1e-290 s the
+  // quotient of angles by h stays finite.
+  if (!(h >= 1e-290)) return glm::dvec3(0.0);
+  const double d = m.direction;
+  if (m.tau - h >= 0.0 && m.tau + h <= duration_) {
+    return rotation_vector(rotation(h, h * d), rotation(-h, -h * d)) / (2.0 * h * d);
+  }
+  const double side = m.tau - h < 0.0 ? 1.0 : -1.0;  // forward from the start, backward from the end
+  const glm::dquat r0 = rotation(0.0, 0.0);
+  const glm::dvec3 v1 = rotation_vector(rotation(side * h, side * h * d), r0);
+  const glm::dvec3 v2 = rotation_vector(rotation(2.0 * side * h, 2.0 * side * h * d), r0);
+  return (4.0 * v1 - v2) / (2.0 * side * h * d);
+}
+
+RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
+                                  const BakedRail* target_rail) const noexcept {
+  const Motion m = motion(time);
+  const Placement p = place(m, cursor);
+  glm::dvec3 rail_target(0.0);
+  if (target_rail) {
+    rail_target = target_rail->position_at(time);
+    target = &rail_target;
+  }
+  RailSample s;
+  s.time = time;
+  s.distance = p.distance;
+  s.transform.position = p.position;
+  s.transform.rotation = orientation(p, target);
+  if (has_scale_) s.transform.scale = scale_.value(p.distance);
+  s.yfov = has_yfov_keys_ ? yfov_.value(p.distance) : camera_.yfov;
+  s.znear = camera_.znear;
+  s.zfar = camera_.zfar;
+  if (timing_mode_ == TimingMode::kKeys) {
+    if (m.moving) s.velocity = path_.evaluate_time(path_.start_time() + m.tau).d1 * m.direction;
+  } else {
+    s.velocity = p.tangent * p.speed;
+  }
+  if (std::isfinite(time)) s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
+  return s;
+}
+
+RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
+  return sample_impl(time, cursor, target_position, nullptr);
+}
+
+glm::dvec3 BakedRail::position_at(double time) const noexcept { return place(motion(time), nullptr).position; }
+
+}  // namespace pathrail

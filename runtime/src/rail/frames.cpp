@@ -1,0 +1,179 @@
+#include "pathrail/rail/frames.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_access.hpp>
+
+#include "detail/vec_math.hpp"
+
+namespace pathrail {
+
+namespace {
+
+using detail::cross;
+using detail::dot;
+using detail::norm;
+
+// Below this squared length, the difference (or sum) of two unit tangents is rounding noise, and a
+// mirror plane normal to it would be picked by that noise. In a regular double-reflection step the
+// difference has length about 2; it vanishes only where the path reverses (a cusp, or a path that
+// goes back along a line), and there the noise made the roll after the reversal jump at random from
+// one query to the next (found by fuzz_export_roundtrip). 1e-20 is |v| = 1e-10: far above the
+// rounding of unit vectors, far below any turn a path makes between two frame samples.
+constexpr double kUnitNoise2 = 1e-20;
+
+// Rotates v about unit axis k by angle (Rodrigues).
+glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return v * c + cross(k, v) * s + k * (dot(k, v) * (1.0 - c));
+}
+
+// The normal r0 (perpendicular to unit t0) turned by the minimal rotation taking t0 to unit t1
+// (about t0 x t1), as two reflections: in the plane normal to t0 (t0 -> -t0, r0 unchanged), then in
+// the plane normal to t0 + t1 (-t0 -> t1). Where t1 = -t0 the axis is undefined and r0 is kept (the
+// frame turns half a turn about its normal).
+glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const glm::dvec3& t1) {
+  const glm::dvec3 r_l = r0 - 2.0 * dot(t0, r0) * t0;
+  const glm::dvec3 v2 = t1 + t0;
+  const double c2 = dot(v2, v2);
+  return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
+}
+
+// One double-reflection step: the frame (x0, t0, r0) carried to (x1, t1). When the two points
+// coincide (a segment boundary, a corner of a polyline, a part that does not move), or are so close
+// that the chord's direction is rounding noise (|x1 - x0| below 1e-10 of `scale`, the path's size),
+// the chord gives no direction to reflect in: the frame turns by the minimal rotation from t0 to t1
+// instead (a single reflection there would mirror the normal's component in the plane of the turn).
+// Where the path reverses between the two points (t1 = -t0 along the chord), the first reflection
+// already takes t0 to t1 and the second is skipped: as in minimal_rotation, the normal is kept.
+glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
+                             const glm::dvec3& t1, double scale) {
+  const glm::dvec3 v1 = x1 - x0;
+  const double c1 = dot(v1, v1);
+  const double floor = 1e-20 * std::max({dot(x0, x0), dot(x1, x1), scale * scale});
+  if (!(c1 > floor)) return minimal_rotation(r0, t0, t1);
+  const glm::dvec3 r_l = r0 - (2.0 / c1) * dot(v1, r0) * v1;
+  const glm::dvec3 t_l = t0 - (2.0 / c1) * dot(v1, t0) * v1;
+  const glm::dvec3 v2 = t1 - t_l;
+  const double c2 = dot(v2, v2);
+  return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
+}
+
+}  // namespace
+
+glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, const glm::dvec3& fallback) noexcept {
+  for (const glm::dvec3& candidate : {hint, fallback}) {
+    const glm::dvec3 p = candidate - dot(candidate, forward) * forward;
+    const double length = norm(p);
+    if (length > 1e-9 * std::max(norm(candidate), 1e-300)) return p / length;
+  }
+  // The world axis least aligned with forward.
+  const glm::dvec3 a = glm::abs(forward);
+  const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+  const glm::dvec3 p = axis - dot(axis, forward) * forward;
+  const double length = norm(p);
+  return length > 0.0 ? p / length : glm::dvec3(0, 1, 0);
+}
+
+RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const glm::dvec3& up, int samples_per_segment)
+    : per_segment_(std::max(1, samples_per_segment)), length_(path.length()) {
+  const double up_length = norm(up);
+  up_ = up_length > 0.0 ? up / up_length : glm::dvec3(0, 1, 0);
+  const std::size_t n = path.segment_count();
+  if (n == 0 || !(path.length() > 0.0)) return;
+  samples_.reserve(n * (per_segment_ + 1));
+  glm::dvec3 normal(0.0);
+  bool seeded = false;
+  Sample previous{};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k <= per_segment_; ++k) {
+      const SegmentLocation at{i, static_cast<double>(k) / per_segment_};
+      Sample s;
+      s.position = path.position(at);
+      s.tangent = path.unit_tangent(at);
+      s.distance = path.distance_of(at);
+      if (!seeded) {
+        normal = perpendicular_up(s.tangent, up_, glm::dvec3(0, 0, 1));  // +Z where up is along the tangent
+        seeded = true;
+      } else {
+        // A segment's first sample is the previous segment's last point: turn by the minimal
+        // rotation between their tangents (none where the path is G1 there).
+        normal = k == 0 ? minimal_rotation(previous.normal, previous.tangent, s.tangent)
+                        : double_reflection(previous.position, previous.tangent, previous.normal, s.position,
+                                            s.tangent, length_);
+        normal = perpendicular_up(s.tangent, normal, previous.normal);  // re-orthonormalize
+      }
+      s.normal = normal;
+      samples_.push_back(s);
+      previous = s;
+    }
+  }
+  if (path.closed()) {
+    // The frame carried round the loop (and across the seam's corner, if it has one) comes back
+    // turned by some angle about the start tangent; spread the opposite turn along the loop by
+    // distance.
+    const Sample& first = samples_.front();
+    const Sample& last = samples_.back();
+    const glm::dvec3 end_normal =
+        perpendicular_up(first.tangent, minimal_rotation(last.normal, last.tangent, first.tangent), first.normal);
+    twist_ = std::atan2(dot(cross(end_normal, first.normal), first.tangent), dot(end_normal, first.normal));
+  }
+}
+
+glm::dvec3 RotationMinimizingFrames::normal_at(const BakedPath& path, SegmentLocation at, double distance) const noexcept {
+  if (samples_.empty()) return up_;
+  return normal_at(at, distance, path.position(at), path.unit_tangent(at));
+}
+
+glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                                               const glm::dvec3& tangent) const noexcept {
+  if (samples_.empty()) return up_;
+  const double scaled = at.u * per_segment_;
+  int k = scaled >= per_segment_ ? per_segment_ : static_cast<int>(scaled);
+  if (k < 0) k = 0;
+  const Sample& s = samples_[at.segment * (per_segment_ + 1) + static_cast<std::size_t>(k)];
+  glm::dvec3 normal = s.normal;
+  if (static_cast<double>(k) != scaled) {
+    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, length_);
+  }
+  normal = perpendicular_up(tangent, normal, s.normal);
+  if (twist_ != 0.0 && length_ > 0.0) {
+    // The start of the loop takes none of the twist, whatever distance came with it (a closed path
+    // locates distance L at the start again, where the frame must equal the frame at 0).
+    const double fraction = at.segment == 0 && at.u <= 0.0 ? 0.0 : std::clamp(distance / length_, 0.0, 1.0);
+    normal = rotate_about(normal, tangent, twist_ * fraction);
+  }
+  return normal;
+}
+
+glm::dvec3 forward_axis_vector(ForwardAxis axis) noexcept {
+  switch (axis) {
+    case ForwardAxis::kNegZ: return {0, 0, -1};
+    case ForwardAxis::kPosZ: return {0, 0, 1};
+    case ForwardAxis::kNegX: return {-1, 0, 0};
+    case ForwardAxis::kPosX: return {1, 0, 0};
+    case ForwardAxis::kNegY: return {0, -1, 0};
+    case ForwardAxis::kPosY: return {0, 1, 0};
+  }
+  return {0, 0, -1};
+}
+
+glm::dvec3 local_up_vector(ForwardAxis axis) noexcept {
+  return axis == ForwardAxis::kNegY || axis == ForwardAxis::kPosY ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
+}
+
+glm::dquat frame_rotation(const glm::dvec3& forward, const glm::dvec3& up, ForwardAxis axis) noexcept {
+  const glm::dvec3 lf = forward_axis_vector(axis), lu = local_up_vector(axis), ls = cross(lf, lu);
+  const glm::dvec3 wf = forward, wu = up, ws = cross(forward, up);
+  // R maps lf -> wf, lu -> wu, ls -> ws: R = W L^T with L, W the matrices of those columns.
+  glm::dmat3 world(wf, wu, ws), local(lf, lu, ls);
+  const glm::dmat3 r = world * glm::transpose(local);
+  glm::dquat q = glm::quat_cast(r);
+  const double length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  q = length > 0.0 ? q / length : glm::dquat(1, 0, 0, 0);
+  if (q.w < 0.0) q = -q;
+  return q;
+}
+
+}  // namespace pathrail

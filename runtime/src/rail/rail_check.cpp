@@ -1,0 +1,175 @@
+// validate_rail_against_path(): the rail rules that need the baked path (rail_check.hpp).
+#include "pathrail/rail/rail_check.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pathrail {
+
+namespace {
+
+std::string number_text(double value) {
+  char buffer[64];
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
+// Distances may exceed the length by this fraction of it (rounding in the author's tool).
+constexpr double kLengthTolerance = 1e-9;
+// Largest per-component difference between a closed path's first and last rotation (after
+// normalizing both, and allowing q == -q).
+constexpr double kSeamRotationTolerance = 1e-6;
+
+bool within_length(double d, double length) { return d >= 0.0 && d <= length + kLengthTolerance * length; }
+
+Status distance_out_of_range(std::string location, double d, double length) {
+  return Status(ErrorCode::kOutOfRange, std::move(location),
+                "distance " + number_text(d) + " is outside the path's length [0, " + number_text(length) + "]");
+}
+
+template <typename V>
+Status check_key_distances(const std::vector<std::pair<double, V>>& keys, const std::string& what, double length) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (!within_length(keys[i].first, length)) {
+      return distance_out_of_range(what + "/" + std::to_string(i) + "/0", keys[i].first, length);
+    }
+  }
+  return Status();
+}
+
+glm::dquat normalized(const glm::dquat& q) {
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  return glm::dquat(q.w / n, q.x / n, q.y / n, q.z / n);
+}
+
+double max_component_difference(const glm::dquat& a, const glm::dquat& b, double sign) {
+  return std::fmax(std::fmax(std::fabs(a.x - sign * b.x), std::fabs(a.y - sign * b.y)),
+                   std::fmax(std::fabs(a.z - sign * b.z), std::fabs(a.w - sign * b.w)));
+}
+
+}  // namespace
+
+Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
+  const double length = path.length();
+
+  if (path.kind() == PathKind::kStep && rail.timing.mode != TimingMode::kKeys) {
+    return Status(ErrorCode::kUnsupported, "timing/mode",
+                  std::string("a step path takes only `keys` timing, not `") + timing_mode_name(rail.timing.mode) +
+                      "`");
+  }
+
+  if (rail.timing.mode == TimingMode::kFollow && path.closed() && rail.wrap == WrapMode::kPingPong) {
+    // Ping-pong retraces a phase in [0, L]; a dolly on a loop may go round it any number of times.
+    return Status(ErrorCode::kUnsupported, "wrap",
+                  "a follow rail on a closed path cannot ping-pong (use loop or clamp)");
+  }
+
+  if (rail.timing.mode == TimingMode::kDistanceKeys) {
+    const auto& keys = rail.timing.distance_keys;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!within_length(keys[i].second, length)) {
+        return distance_out_of_range("timing/keys/" + std::to_string(i) + "/1", keys[i].second, length);
+      }
+    }
+  }
+
+  if (rail.orientation.mode == OrientationMode::kKeys) {
+    const auto& rotations = rail.orientation.rotations;
+    const std::size_t knots = path.knots().size();
+    if (rotations.size() != knots) {
+      return Status(ErrorCode::kBadCount, "orientation/rotations",
+                    "expected " + std::to_string(knots) + " rotations (one per knot" +
+                        (path.closed() ? std::string(", the last repeating the first") : std::string()) + "), got " +
+                        std::to_string(rotations.size()));
+    }
+    // A closed path is back at point 0 at its last knot: the pose there must be the first one.
+    if (path.closed() && knots >= 2) {
+      const glm::dquat first = normalized(rotations.front());
+      const glm::dquat last = normalized(rotations.back());
+      const double diff = std::fmin(max_component_difference(first, last, 1.0),
+                                    max_component_difference(first, last, -1.0));
+      if (!(diff <= kSeamRotationTolerance)) {
+        return Status(ErrorCode::kOutOfRange, "orientation/rotations/" + std::to_string(knots - 1),
+                      "on a closed path the last rotation must equal the first (q or -q; differs by " +
+                          number_text(diff) + ")");
+      }
+    }
+  }
+
+  if (Status s = check_key_distances(rail.roll, "roll", length); !s.ok()) return s;
+  if (Status s = check_key_distances(rail.scale, "scale", length); !s.ok()) return s;
+  if (rail.has_camera) {
+    if (Status s = check_key_distances(rail.camera.yfov_keys, "camera/yfov_keys", length); !s.ok()) return s;
+  }
+  // Markers (extension): at a knot that exists, or at a distance within [0, L]; none where the
+  // motion repeats with period 0 (a closed path, or a loop rail, of zero length).
+  for (std::size_t i = 0; i < rail.markers.size(); ++i) {
+    const RailMarker& m = rail.markers[i];
+    const std::string where = "markers/" + std::to_string(i);
+    if ((path.closed() || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
+      return Status(ErrorCode::kUnsupported, where, "markers on a closed path or loop rail of zero length");
+    }
+    if (m.key) {
+      const std::size_t last = path.cumulative_lengths().size() - 1;
+      if (*m.key > last) {
+        return Status(ErrorCode::kOutOfRange, where + "/key",
+                      "knot " + std::to_string(*m.key) + " does not exist (the path's knots are 0 .. " +
+                          std::to_string(last) + ")");
+      }
+    } else if (!within_length(m.distance, length)) {
+      return distance_out_of_range(where + "/distance", m.distance, length);
+    }
+  }
+  return Status();
+}
+
+Status order_follow_rails(const std::vector<RawRail>& rails, std::vector<std::size_t>* order) {
+  // Each rail has at most one follow edge, so a depth-first walk along the chain places the
+  // targets first; a rail met again while its chain is being walked closes a cycle.
+  const std::size_t n = rails.size();
+  enum class Mark { kNew, kWalking, kPlaced };
+  std::vector<Mark> mark(n, Mark::kNew);
+  auto location = [](std::size_t i) { return "/rails/" + std::to_string(i) + "/timing/target_rail"; };
+  auto target_of = [&](std::size_t i, std::size_t* target) -> Status {
+    const std::string& name = rails[i].timing.target_rail;
+    if (name.empty()) return Status(ErrorCode::kMissingField, location(i), "follow timing needs `target_rail`");
+    for (std::size_t j = 0; j < n; ++j) {
+      if (rails[j].name != name) continue;
+      if (j == i) return Status(ErrorCode::kUnresolvedName, location(i), "rail \"" + name + "\" cannot follow itself");
+      *target = j;
+      return Status();
+    }
+    return Status(ErrorCode::kUnresolvedName, location(i), "no rail named \"" + name + "\" to follow");
+  };
+  order->clear();
+  order->reserve(n);
+  std::vector<std::size_t> chain;
+  for (std::size_t first = 0; first < n; ++first) {
+    chain.clear();
+    std::size_t i = first;
+    while (mark[i] == Mark::kNew) {
+      mark[i] = Mark::kWalking;
+      chain.push_back(i);
+      if (rails[i].timing.mode != TimingMode::kFollow) break;
+      std::size_t target = 0;
+      if (Status s = target_of(i, &target); !s.ok()) return s;
+      if (mark[target] == Mark::kWalking) {
+        return Status(ErrorCode::kUnsupported, location(i),
+                      "follow rails form a cycle: \"" + rails[i].name + "\" follows \"" + rails[target].name +
+                          "\", which (through its target rails) follows \"" + rails[i].name + "\"");
+      }
+      i = target;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      mark[*it] = Mark::kPlaced;
+      order->push_back(*it);
+    }
+  }
+  return Status();
+}
+
+}  // namespace pathrail
