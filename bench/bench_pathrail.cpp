@@ -1,4 +1,4 @@
-// pathrail benchmark suite (issue 3, "Benchmarks"): one binary, every variant interleaved.
+// pathrail benchmark suite: one binary, every variant interleaved.
 //
 //  1. raw evaluation on walk-uniform: per-call glm::catmullRom vs per-call power-basis Horner vs the
 //     segment-major batch (PowerBasisPath::evaluate), float and double, each compiled with

@@ -36,5 +36,5 @@ add_subdirectory(hardening)
 if(TARGET pathrail_gltf)
   add_subdirectory(gltf)
 endif()
-# Replay of the fuzz targets' regression inputs and seed corpora (tests/regress, issue 8).
+# Replay of the fuzz targets' regression inputs and seed corpora (tests/regress).
 add_subdirectory(regress)

@@ -604,7 +604,7 @@ class Reader {
                               {"mode", "start", "max_speed", "max_acceleration", "max_jerk", "max_lateral_acceleration"});
       }
       case TimingMode::kFollow: {
-        // Extension (issue 7): target_rail and smoothing_time required; max_speed, rate, window
+        // Extension: target_rail and smoothing_time required; max_speed, rate, window
         // optional. The start is the target's: a `start` here is not used (an unknown field).
         timing->start = 0.0;
         timing->start_given = false;

@@ -223,7 +223,7 @@ class Writer {
           if (Status s = put(out, "max_lateral_acceleration", t.max_lateral_acceleration, pointer); !s.ok()) return s;
         }
         break;
-      case TimingMode::kFollow:  // extension (issue 7): the optional fields only when given
+      case TimingMode::kFollow:  // extension: the optional fields only when given
         if (Status s = put_string(out, "target_rail", t.target_rail, pointer); !s.ok()) return s;
         if (Status s = put(out, "smoothing_time", t.smoothing_time, pointer); !s.ok()) return s;
         if (t.has_max_speed) {

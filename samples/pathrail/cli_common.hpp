@@ -1,6 +1,6 @@
 // Shared plumbing of the `pathrail` verbs: exit codes, argument parsing, number formatting that
 // reads back bit-identical, CSV/JSON tables, atomic output, and loading rail files with the
-// one-line error format of DESIGN.md §7 ("FILE: /pointer: message").
+// one-line error format of docs/cli.md ("FILE: /pointer: message").
 #pragma once
 
 #include <cstdio>

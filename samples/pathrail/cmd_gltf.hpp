@@ -1,5 +1,5 @@
 // The glTF side of the `pathrail` verbs: `convert --to gltf`, `sample FILE.glb|.gltf`, and the demo's
-// glTF output (DESIGN.md §7).
+// glTF output (docs/cli.md).
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// pathrail: inspect, convert, evaluate and sample rail files (DESIGN.md §7).
+// pathrail: inspect, convert, evaluate and sample rail files (docs/cli.md).
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
         if (a == "--help" || a == "-h") return print_usage(v.name, false);
       return v.run(args);
     } catch (const CliExit& e) {
-      // Bad input is one line, "FILE: location: message" (DESIGN.md §7); usage errors name the verb.
+      // Bad input is one line, "FILE: location: message" (docs/cli.md); usage errors name the verb.
       if (e.code == kExitBadInput && !e.message.empty()) std::cerr << e.message << "\n";
       if (e.code != kExitBadInput && !e.message.empty()) std::cerr << "pathrail " << verb << ": " << e.message << "\n";
       if (e.code == kExitUsage) std::cerr << "see 'pathrail " << verb << " --help'\n";

@@ -1,4 +1,4 @@
-// The rows of `pathrail sample` for one rail (DESIGN.md §7), shared by `sample` and `demo`, and the
+// The rows of `pathrail sample` for one rail (docs/cli.md), shared by `sample` and `demo`, and the
 // marker crossings met while sampling (`sample --crossings`, an extension).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The `pathrail` command: exit codes, error lines, output formats (DESIGN.md §7).
+// The `pathrail` command: exit codes, error lines, output formats (docs/cli.md).
 #include <cmath>
 #include <string>
 
@@ -167,7 +167,7 @@ TEST_SUITE("Cli") {
 }
 
 TEST_SUITE("CliSample") {
-  TEST_CASE("sample prints the columns of DESIGN.md 7, frame k at start + k / fps") {
+  TEST_CASE("sample prints the columns of docs/cli.md, frame k at start + k / fps") {
     const CliResult r = run_cli("sample " + kDemo + " --rail camera --fps 30 --frames 4");
     REQUIRE(r.exit_code == 0);
     const std::string header = "frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz,yfov\n";

@@ -1,4 +1,4 @@
-// Follow timing (auto-dolly, issue 7) on the command line: `pathrail sample` of the shipped example
+// Follow timing (auto-dolly) on the command line: `pathrail sample` of the shipped example
 // samples/data/follow_rail.json against the runtime (the same numbers, exactly) and against an
 // AutoDolly stepped here by hand at the bake rate; the camera takes the short way across its
 // path's seam; `inspect` describes the timing; a bad follow target fails with its location.

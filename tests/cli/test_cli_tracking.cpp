@@ -1,4 +1,4 @@
-// Tracking on the command line and in the rail file (issue 7): `markers` read, validated and
+// Tracking on the command line and in the rail file : `markers` read, validated and
 // written back; `inspect` listing them; `sample --crossings` against the runtime's own per-frame
 // query and against closed-form crossing times; `eval --nearest` against project() computed here
 // and a brute-force scan of the path.
@@ -261,7 +261,7 @@ TEST_SUITE("CliTracking") {
       CHECK(j["rows"][i][1].get<double>() == number(rows[i][1]));
     }
 
-    // CSV has no quoting (DESIGN §7), so a marker name with a comma or a quote is bad input.
+    // CSV has no quoting (docs/cli.md), so a marker name with a comma or a quote is bad input.
     const std::string odd = write_temp_file("tracking_odd_names.json", R"({"pathrail": 1, "paths": [
       {"name": "line", "kind": "linear", "points": [[0, 0, 0], [10, 0, 0]]}], "rails": [
       {"name": "r", "path": "line", "timing": {"mode": "speed", "speed": 1},

@@ -1,4 +1,4 @@
-// Fuzz target 4 of issue 8: the distance -> parameter map. Bytes -> a RawPath (moderate numbers,
+// Fuzz target 4: the distance -> parameter map. Bytes -> a RawPath (moderate numbers,
 // any kind, repeated points and cusps allowed; fuzz_support.hpp decode_path) -> build_path, then
 // over sorted distances (a grid, the knots' distances, values from the input):
 //  - the global parameter segment + u is monotone non-decreasing in distance and within [0, n],

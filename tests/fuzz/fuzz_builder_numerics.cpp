@@ -1,4 +1,4 @@
-// Fuzz target 3 of issue 8: builder numerics. Bytes -> a RawPath of any kind with hostile numbers
+// Fuzz target 3: builder numerics. Bytes -> a RawPath of any kind with hostile numbers
 // (NaN, infinities, denormals, 1e300, DBL_MAX, raw bits; fuzz_support.hpp decode_path) -> build_path.
 // Either the build fails cleanly (RawPath::validate() fails, or, after it, baking refuses with
 // kOutOfRange on overflow or kLimitExceeded on the arc-length table's size), or:

@@ -1,4 +1,4 @@
-// Fuzz target 5 of issue 8: export round trip. Bytes -> a path (moderate numbers, any kind) and a
+// Fuzz target 5: export round trip. Bytes -> a path (moderate numbers, any kind) and a
 // rail on it (keys / speed / duration timing, any wrap, rmf or tangent orientation, maybe a
 // camera) -> export_gltf in memory (GLB or embedded .gltf, Y-up or Z-up, unit scale 1, 0.01 or 100)
 // -> read_gltf_memory with the same axes and the file system off. An export error is allowed only

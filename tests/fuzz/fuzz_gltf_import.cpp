@@ -1,4 +1,4 @@
-// Fuzz target 2 of issue 8: glTF / GLB bytes through the hardened loader with the file system off
+// Fuzz target 2: glTF / GLB bytes through the hardened loader with the file system off
 // (read_gltf_memory with an empty base_dir and allow_external_files = false: only data: URIs and
 // the GLB chunk). A clean error is the common outcome; on success:
 //  - every sampler, sampled at each key time (up to 64 per sampler), between keys, before the

@@ -1,4 +1,4 @@
-// Fuzz target 1 of issue 8: rail-file bytes -> parse -> validate -> build every rail -> sample at
+// Fuzz target 1: rail-file bytes -> parse -> validate -> build every rail -> sample at
 // 0, the end, -0.0, NaN, infinities and a value from the input -> convert to Bézier -> write ->
 // read back, which must give the same file. Any crash, sanitizer report or mismatch is a bug.
 #include <cmath>

@@ -1,4 +1,4 @@
-# Determinism and degenerate geometry (issue 8): golden hashes per path kind and orientation mode,
+# Determinism and degenerate geometry : golden hashes per path kind and orientation mode,
 # thread counts, flush-to-zero, degenerate inputs, precision at large coordinates.
 find_package(Threads REQUIRED)
 pathrail_add_test(test_hardening hardening_fixture.cpp test_golden.cpp test_threads.cpp test_flush_to_zero.cpp test_degenerate.cpp

@@ -1,4 +1,4 @@
-// Helpers of the degenerate-geometry tests (issue 8): the special query values, finiteness and
+// Helpers of the degenerate-geometry tests : the special query values, finiteness and
 // range checks of everything a baked path answers, and rails in every orientation mode on a path.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The fixed, seeded rail sets the determinism tests (issue 8) hash: one RailSet per path kind
+// The fixed, seeded rail sets the determinism tests hash: one RailSet per path kind
 // variant and closure, each with one rail per orientation mode, every channel in use (roll, scale,
 // camera yfov keys by distance), and the frame times each rail is sampled at. Everything here is a
 // pure function of the case index, so the golden hashes, the thread-count runs and the

@@ -1,4 +1,4 @@
-// Degenerate geometry (issue 8): all points equal (open, and a zero-length closed loop), repeated
+// Degenerate geometry : all points equal (open, and a zero-length closed loop), repeated
 // neighbours, collinear points with `up` along the line, queries at denormals, -0.0, the ends'
 // neighbours and huge values, for every kind where the input is legal: path queries, rails in every
 // orientation mode, project(), markers, flatten and subdivision never give NaN or hang, and stay

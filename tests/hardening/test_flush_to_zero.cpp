@@ -1,4 +1,4 @@
-// Flush-to-zero (issue 8): engines often run with the SSE control flags FTZ (results that would be
+// Flush-to-zero : engines often run with the SSE control flags FTZ (results that would be
 // denormal become 0) and DAZ (denormal inputs read as 0). For inputs in the normal range, baking
 // and sampling give the same bits with them on as off, for every path kind and orientation mode,
 // and so do the float batch evaluator and forward differencing. Skipped where there is no MXCSR.

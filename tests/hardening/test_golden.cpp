@@ -1,4 +1,4 @@
-// Golden hashes (issue 8): FNV-1a 64 over the exact bytes of kFramesPerRail RailSamples (time,
+// Golden hashes : FNV-1a 64 over the exact bytes of kFramesPerRail RailSamples (time,
 // distance, position, rotation, scale, yfov/znear/zfar, velocity, angular velocity) of every rail
 // of the fixed seeded table in hardening_fixture.cpp: per path kind variant, open and closed, per
 // orientation mode. Any change in any sampled bit changes them.

@@ -1,4 +1,4 @@
-// Precision far from the origin (issue 8), measured: random paths of every curve kind translated by
+// Precision far from the origin, measured: random paths of every curve kind translated by
 // (o, -o, o/2) and sampled (1) in double through BakedPath::position, o = 1e5, 1e7, 1e9, and (2) in
 // float through the batch evaluator (PowerBasisPath<float>), o = 1e3, 1e5, 1e7, against the same
 // path evaluated in double. The README "Precision" table prints these numbers (MESSAGE lines).

@@ -1,4 +1,4 @@
-// Thread counts (issue 8): the golden table's frames computed with 1, 2, 3 and 8 threads sharing
+// Thread counts : the golden table's frames computed with 1, 2, 3 and 8 threads sharing
 // the same const RailSets, split three ways (by rail with sample_frames, by frame ranges with
 // per-thread cursors, by time with RailSet::sample_all), equal bit for bit to one thread's
 // reference. `make test-tsan` runs this case under ThreadSanitizer (its name contains "Thread").

@@ -1,4 +1,4 @@
-// The `follow` rail timing (auto-dolly, issue 7) in the rail file: reading every field, write ->
+// The `follow` rail timing (auto-dolly) in the rail file: reading every field, write ->
 // read round trips bit for bit with and without the optional fields, one test per bad input with its
 // exact JSON pointer (missing, unknown and self targets, follow cycles, bad numbers), and unknown
 // fields (including `start`, which a follow timing takes from its target) as warnings.

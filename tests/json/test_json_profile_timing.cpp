@@ -1,4 +1,4 @@
-// The `profile` rail timing in the rail file (issue 7): reading every field, write -> read round
+// The `profile` rail timing in the rail file : reading every field, write -> read round
 // trips bit for bit (with and without the optional limits, random limits), and one test per bad
 // input with its exact JSON pointer.
 #include <cmath>

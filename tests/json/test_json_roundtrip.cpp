@@ -1,5 +1,5 @@
 // Reading the documented examples field by field, and write -> read round trips that must give
-// back every double bit for bit: the DESIGN.md example, a file with every field, awkward doubles,
+// back every double bit for bit: the documented example, a file with every field, awkward doubles,
 // and seeded random paths of every kind with random rails.
 #include <cfloat>
 #include <cmath>
@@ -13,7 +13,7 @@ using namespace pathrail;
 using namespace pathrail_test;
 
 TEST_SUITE("JsonRoundTrip") {
-  TEST_CASE("json: the DESIGN.md example reads as documented") {
+  TEST_CASE("json: the documented example reads as documented") {
     ImportReport report;
     const RailFile file = expect_ok(fixture_text("design_example.json"), &report);
     CHECK(report.warnings.empty());

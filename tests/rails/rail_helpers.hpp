@@ -1,4 +1,4 @@
-// Shared builders and independent oracles for the rail sampling tests (issue 4): named paths
+// Shared builders and independent oracles for the rail sampling tests : named paths
 // (helix, vertical loop, straight line, S-curves, a twisted closed loop), rail construction, rotation
 // helpers computed from rotation matrices (not the library's quaternion code), and a reference
 // rotation-minimizing frame integrated by RK4 from the path's derivatives.
@@ -216,7 +216,7 @@ inline double signed_angle(const glm::dvec3& a, const glm::dvec3& b, const glm::
   return std::atan2(dot3(cross3(a, b), k), dot3(a, b));
 }
 
-/// The local up axis paired with a forward axis (DESIGN.md: +Y, or +Z when forward is along Y),
+/// The local up axis paired with a forward axis (the rail file format: +Y, or +Z when forward is along Y),
 /// and the forward axis vector itself, written out independently of frames.hpp.
 inline glm::dvec3 forward_vec(ForwardAxis a) {
   switch (a) {

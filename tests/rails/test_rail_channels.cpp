@@ -1,4 +1,4 @@
-// Rail channels and timing (DESIGN.md §6, issue 4): roll, scale and camera keys against an
+// Rail channels and timing (the rail file format): roll, scale and camera keys against an
 // independent C1 Hermite, timing modes and eases against an independent cubic-bezier solver, wrap
 // modes around their turning points, velocities against finite differences, Transform::to_mat4.
 #include <cmath>

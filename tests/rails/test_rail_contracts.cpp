@@ -1,4 +1,4 @@
-// Sampling contracts of issue 4: no heap allocation while sampling, const sampling from 8 threads
+// Sampling contracts: no heap allocation while sampling, const sampling from 8 threads
 // bit-identical to one thread, golden hashes per orientation mode (same output on every run), and
 // NaN / infinite times handled as documented with no NaN in the output.
 //

@@ -1,4 +1,4 @@
-// Follow timing (issue 7, an extension of DESIGN.md §6): a camera rail whose distance follows the
+// Follow timing (an extension of the rail file format): a camera rail whose distance follows the
 // projection of a runner rail, baked by an AutoDolly. Checked against an AutoDolly stepped here by
 // hand at the bake rate (exactly, at the bake times), against the steady-state lag of a critically
 // damped spring chasing a constant-speed goal (v * smoothing_time, a closed form), the short way

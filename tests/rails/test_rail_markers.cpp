@@ -1,4 +1,4 @@
-// Rail markers (rail-file `markers`, issue 7): the MarkerSet a rail builds (knot markers at their
+// Rail markers (rail-file `markers`): the MarkerSet a rail builds (knot markers at their
 // knot's distance), the rail's unwrapped travel by wrap mode, and the crossings between two rail
 // times. Checked two ways: splitting a time span into frames fires exactly what one step fires (in
 // the same order) on random rails of every kind, timing and wrap mode; and, on constant-speed rails,

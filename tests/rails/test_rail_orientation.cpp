@@ -1,4 +1,4 @@
-// Orientation modes of rails (DESIGN.md §6, issue 4): rotation-minimizing frames on named cases
+// Orientation modes of rails (the rail file format): rotation-minimizing frames on named cases
 // against an RK4 reference, tangent, look-at (fixed and target rail) and rotation keys.
 #include <cmath>
 #include <cstdio>

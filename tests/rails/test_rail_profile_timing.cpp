@@ -1,4 +1,4 @@
-// Rails with `profile` timing (issue 7): each profile (trapezoid, S-curve, curvature-limited) sampled
+// Rails with `profile` timing : each profile (trapezoid, S-curve, curvature-limited) sampled
 // through the rail reaches the path's end exactly at start + duration, never moves faster than
 // max_speed (finite differences of the sampled distance and the sampled velocity), keeps the
 // lateral acceleration within its limit, and wraps like the other timings; bad limits are errors

@@ -1,4 +1,4 @@
-// Auto-dolly (issue 7): the spring against the closed-form critically damped solution and an
+// Auto-dolly : the spring against the closed-form critically damped solution and an
 // independent RK4 integration of its ODE, step-size independence, no overshoot, the short way
 // round a closed loop, the speed cap, degenerate steps and targets, and the baked FollowTrack
 // against stepping a dolly by hand.

@@ -1,4 +1,4 @@
-// Shared builders and brute-force oracles for the tracking tests (issue 7).
+// Shared builders and brute-force oracles for the tracking tests.
 #pragma once
 
 #include <cmath>

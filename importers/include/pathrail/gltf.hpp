@@ -1,4 +1,4 @@
-// pathrail::gltf: glTF 2.0 animation import and export (DESIGN.md §1 importers, §3 conventions).
+// pathrail::gltf: glTF 2.0 animation import and export (docs/gltf.md).
 //
 // Import reads a .gltf (embedded or external buffers) or .glb with Debian's tinygltf 2.7.0 behind a
 // hardened front end: the file is read here with a size cap, tinygltf gets memory and file-system

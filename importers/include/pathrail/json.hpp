@@ -1,4 +1,4 @@
-// pathrail::json: the rail file format, version 1 (DESIGN.md §6, docs/rail-file.md), read and
+// pathrail::json: the rail file format, version 1 (docs/rail-file.md), read and
 // written with nlohmann-json. Reading validates everything (each path with RawPath::validate, each
 // rail with RawRail::validate and against its path); errors carry the JSON pointer, e.g.
 // "/paths/2/points/7: expected 3 numbers, got 2". No exception escapes.

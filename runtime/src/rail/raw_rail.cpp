@@ -189,7 +189,7 @@ Status RawRail::validate() const {
       break;
     }
     case TimingMode::kFollow: {
-      // Extension (issue 7): the auto-dolly's options; whether target_rail names another rail (and
+      // Extension: the auto-dolly's options; whether target_rail names another rail (and
       // forms no follow cycle) needs the other rails: order_follow_rails() in rail_check.hpp.
       if (timing.target_rail.empty()) {
         return Status(ErrorCode::kMissingField, "timing/target_rail", "follow timing needs `target_rail`");
@@ -329,7 +329,7 @@ Status RawRail::validate() const {
     const RailMarker& m = markers[i];
     const std::string where = index_location("markers", i);
     if (m.name.empty()) return Status(ErrorCode::kMissingField, where + "/name", "a marker needs a non-empty name");
-    // Names appear unquoted in `sample --crossings` CSV (DESIGN §7: no quoting).
+    // Names appear unquoted in `sample --crossings` CSV (docs/cli.md: no quoting).
     for (const char c : m.name) {
       if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
         return Status(ErrorCode::kOutOfRange, where + "/name",

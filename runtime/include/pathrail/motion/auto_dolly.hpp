@@ -1,4 +1,4 @@
-// Auto-dolly (issue 7): a camera whose distance along its rail follows a moving target's
+// Auto-dolly : a camera whose distance along its rail follows a moving target's
 // projection onto the rail, with critically damped smoothing along the rail.
 //
 // Each update, a PathTracker projects the target onto the path (windowed, with hysteresis), which

@@ -54,7 +54,7 @@ class BakedRail {
   bool has_camera() const noexcept { return has_camera_; }
   WrapMode wrap() const noexcept { return wrap_; }
   TimingMode timing_mode() const noexcept { return timing_mode_; }
-  /// When the motion begins, and how long it lasts (seconds): T of DESIGN.md §6.
+  /// When the motion begins, and how long it lasts (seconds): T of the rail file format.
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
   /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.

@@ -15,7 +15,7 @@ namespace pathrail {
 /// ("roll/3/0"). Call RawRail::validate() first; this assumes its rules hold.
 Status validate_rail_against_path(const RawRail& rail, const BakedPath& path);
 
-/// Follow timing (extension, issue 7): an order in which to build `rails` so that every rail with
+/// Follow timing (extension): an order in which to build `rails` so that every rail with
 /// `follow` timing comes after the rail it follows (its target's motion is baked into it). Rails
 /// keep their file order otherwise. Only follow edges are dependencies: a look-at target_rail is
 /// read at sampling time, and a rail's position never depends on its orientation, so a camera may

@@ -1,4 +1,4 @@
-// RawRail: how something moves along a path (DESIGN.md §6 "rails"): timing, wrap, orientation,
+// RawRail: how something moves along a path (the rail file's "rails", docs/rail-file.md): timing, wrap, orientation,
 // roll, scale and camera. Plain data, as authored; validate() checks what it can without the path.
 // What needs the path (distances within its length, a step path taking only `keys` timing, one
 // rotation key per knot) is checked by validate_rail_against_path() in rail_check.hpp.
@@ -50,7 +50,7 @@ struct RailTiming {
   double max_jerk = 0.0;          ///< World units / s^3, > 0, when has_max_jerk (S-curve).
   bool has_max_lateral_acceleration = false;
   double max_lateral_acceleration = 0.0;  ///< v^2 kappa limit, world units / s^2, > 0, when has_... .
-  // kFollow (extension, issue 7): the distance along this rail's path follows the projection of
+  // kFollow (extension): the distance along this rail's path follows the projection of
   // `target_rail`'s position at the same time, smoothed by a critically damped spring (AutoDolly),
   // baked by bake_follow_track() over the target's motion at `rate` Hz. Start and duration are the
   // target's; `start` is not used. max_speed (above) is the optional speed cap (has_max_speed).
@@ -88,7 +88,7 @@ struct RailCamera {
   std::vector<std::pair<double, double>> yfov_keys;  ///< (distance, radians).
 };
 
-/// A named marker on a rail's path (rail-file `markers`, an extension of DESIGN.md §6): either at a
+/// A named marker on a rail's path (rail-file `markers`, an extension of the rail file format): either at a
 /// distance along the path or at a knot. Baked into the rail's MarkerSet (markers.hpp).
 struct RailMarker {
   std::string name;  ///< Non-empty; need not be unique (crossings report the marker's index).
