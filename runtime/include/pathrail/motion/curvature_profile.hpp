@@ -9,8 +9,7 @@
 // ramps meet each other or the limit) are added as samples. So v^2 is linear in s between samples:
 // constant acceleration, |a| <= a_max, and interval k takes exactly 2 ds / (v_{k-1} + v_k). distance(t)
 // is piecewise quadratic: monotone, C0 in speed (C1 in distance). On a straight path it is the
-// trapezoid exactly; on random paths its duration is within 0.12% of a 20,000-interval brute-force
-// grid (0.074% of a 40,000 one). Rounding: the measured |acceleration| is at most a_max (1 + 3.2e-8).
+// trapezoid exactly; its accuracy against a brute-force grid on random paths is in docs/tracking.md.
 //
 // Sampling: each segment starts with `samples_per_segment` samples uniform in u; every sampled
 // local maximum of the curvature (the ends included) is located by golden-section search and added;
