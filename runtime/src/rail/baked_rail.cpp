@@ -1,3 +1,5 @@
+// BakedRail sampling: rail time -> motion time (wrap) -> placement on the path -> orientation and
+// the key channels, every channel from the same placement.
 #include "pathrail/rail/baked_rail.hpp"
 
 #include <algorithm>
