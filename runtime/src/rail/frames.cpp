@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/gtc/matrix_access.hpp>
 
@@ -23,6 +24,8 @@ using detail::norm;
 // rounding of unit vectors, far below any turn a path makes between two frame samples.
 constexpr double kUnitNoise2 = 1e-20;
 
+constexpr double kPi = 3.14159265358979323846;
+
 // Rotates v about unit axis k by angle (Rodrigues).
 glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -33,10 +36,14 @@ glm::dvec3 rotate_about(const glm::dvec3& v, const glm::dvec3& k, double angle) 
 // (about t0 x t1), as two reflections: in the plane normal to t0 (t0 -> -t0, r0 unchanged), then in
 // the plane normal to t0 + t1 (-t0 -> t1). Where t1 = -t0 the axis is undefined and r0 is kept (the
 // frame turns half a turn about its normal).
-glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const glm::dvec3& t1) {
+// *mirrored (when given) is set when only one reflection was made: the step is then a mirror, not a
+// rotation, and reverses the sense of any turn about the tangent (RailFrames needs to know).
+glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const glm::dvec3& t1,
+                            bool* mirrored = nullptr) {
   const glm::dvec3 r_l = r0 - 2.0 * dot(t0, r0) * t0;
   const glm::dvec3 v2 = t1 + t0;
   const double c2 = dot(v2, v2);
+  if (mirrored) *mirrored = !(c2 > kUnitNoise2);
   return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
 }
 
@@ -47,16 +54,18 @@ glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const gl
 // instead (a single reflection there would mirror the normal's component in the plane of the turn).
 // Where the path reverses between the two points (t1 = -t0 along the chord), the first reflection
 // already takes t0 to t1 and the second is skipped: as in minimal_rotation, the normal is kept.
+// *mirrored as for minimal_rotation.
 glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
-                             const glm::dvec3& t1, double scale) {
+                             const glm::dvec3& t1, double scale, bool* mirrored = nullptr) {
   const glm::dvec3 v1 = x1 - x0;
   const double c1 = dot(v1, v1);
   const double floor = 1e-20 * std::max({dot(x0, x0), dot(x1, x1), scale * scale});
-  if (!(c1 > floor)) return minimal_rotation(r0, t0, t1);
+  if (!(c1 > floor)) return minimal_rotation(r0, t0, t1, mirrored);
   const glm::dvec3 r_l = r0 - (2.0 / c1) * dot(v1, r0) * v1;
   const glm::dvec3 t_l = t0 - (2.0 / c1) * dot(v1, t0) * v1;
   const glm::dvec3 v2 = t1 - t_l;
   const double c2 = dot(v2, v2);
+  if (mirrored) *mirrored = !(c2 > kUnitNoise2);
   return c2 > kUnitNoise2 ? r_l - (2.0 / c2) * dot(v2, r_l) * v2 : r_l;
 }
 
@@ -85,6 +94,7 @@ RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const 
   samples_.reserve(n * (per_segment_ + 1));
   glm::dvec3 normal(0.0);
   bool seeded = false;
+  bool odd = false;  // an odd number of mirror steps so far
   Sample previous{};
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k <= per_segment_; ++k) {
@@ -99,25 +109,32 @@ RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const 
       } else {
         // A segment's first sample is the previous segment's last point: turn by the minimal
         // rotation between their tangents (none where the path is G1 there).
-        normal = k == 0 ? minimal_rotation(previous.normal, previous.tangent, s.tangent)
+        bool mirrored = false;
+        normal = k == 0 ? minimal_rotation(previous.normal, previous.tangent, s.tangent, &mirrored)
                         : double_reflection(previous.position, previous.tangent, previous.normal, s.position,
-                                            s.tangent, length_);
+                                            s.tangent, length_, &mirrored);
         normal = perpendicular_up(s.tangent, normal, previous.normal);  // re-orthonormalize
+        odd = odd != mirrored;
       }
       s.normal = normal;
       samples_.push_back(s);
+      mirrored_.push_back(odd);
       previous = s;
     }
   }
+  // Paths that never reverse (nearly all) keep no parity list.
+  if (std::none_of(mirrored_.begin(), mirrored_.end(), [](bool b) { return b; })) mirrored_.clear();
   if (path.closed()) {
     // The frame carried round the loop (and across the seam's corner, if it has one) comes back
     // turned by some angle about the start tangent; spread the opposite turn along the loop by
     // distance.
     const Sample& first = samples_.front();
     const Sample& last = samples_.back();
-    const glm::dvec3 end_normal =
-        perpendicular_up(first.tangent, minimal_rotation(last.normal, last.tangent, first.tangent), first.normal);
+    bool seam_mirrored = false;
+    const glm::dvec3 end_normal = perpendicular_up(
+        first.tangent, minimal_rotation(last.normal, last.tangent, first.tangent, &seam_mirrored), first.normal);
     twist_ = std::atan2(dot(cross(end_normal, first.normal), first.tangent), dot(end_normal, first.normal));
+    loop_mirrored_ = (!mirrored_.empty() && mirrored_.back()) != seam_mirrored;
   }
 }
 
@@ -128,15 +145,24 @@ glm::dvec3 RotationMinimizingFrames::normal_at(const BakedPath& path, SegmentLoc
 
 glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
                                                const glm::dvec3& tangent) const noexcept {
+  return normal_at(at, distance, position, tangent, nullptr);
+}
+
+glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                                               const glm::dvec3& tangent, bool* mirrored) const noexcept {
+  if (mirrored) *mirrored = false;
   if (samples_.empty()) return up_;
   const double scaled = at.u * per_segment_;
   int k = scaled >= per_segment_ ? per_segment_ : static_cast<int>(scaled);
   if (k < 0) k = 0;
-  const Sample& s = samples_[at.segment * (per_segment_ + 1) + static_cast<std::size_t>(k)];
+  const std::size_t index = at.segment * (per_segment_ + 1) + static_cast<std::size_t>(k);
+  const Sample& s = samples_[index];
   glm::dvec3 normal = s.normal;
+  bool step_mirrored = false;
   if (static_cast<double>(k) != scaled) {
-    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, length_);
+    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, length_, &step_mirrored);
   }
+  if (mirrored) *mirrored = (!mirrored_.empty() && mirrored_[index]) != step_mirrored;
   normal = perpendicular_up(tangent, normal, s.normal);
   if (twist_ != 0.0 && length_ > 0.0) {
     // The start of the loop takes none of the twist, whatever distance came with it (a closed path
@@ -145,6 +171,51 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
     normal = rotate_about(normal, tangent, twist_ * fraction);
   }
   return normal;
+}
+
+RailFrames::RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, const BakedPath& path,
+                       const glm::dvec3& up)
+    : table_(std::move(table)) {
+  const double up_length = norm(up);
+  up_ = up_length > 0.0 ? up / up_length : glm::dvec3(0, 1, 0);
+  if (!table_ || !table_->has_frames()) return;
+  // The rail's first normal, seeded as RotationMinimizingFrames seeds its own.
+  const SegmentLocation start{0, 0.0};
+  const glm::dvec3 tangent = path.unit_tangent(start);
+  const glm::dvec3 own = perpendicular_up(tangent, up_, glm::dvec3(0, 0, 1));
+  const glm::dvec3 shared = table_->first_normal();
+  if (own == shared) return;
+  angle_ = std::atan2(dot(cross(shared, own), tangent), dot(shared, own));
+  cos_ = std::cos(angle_);
+  sin_ = std::sin(angle_);
+  turned_ = true;
+  if (table_->loop_mirrored() && path.length() > 0.0) {
+    // The rail's own twist, as its own table would measure it: the table's plus twice the turn,
+    // wrapped into (-pi, pi] as atan2 gives it.
+    const double own_twist = std::remainder(table_->closing_twist() + 2.0 * angle_, 2.0 * kPi);
+    loop_twist_delta_ = own_twist - table_->closing_twist();
+    length_ = path.length();
+  }
+}
+
+glm::dvec3 RailFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                                 const glm::dvec3& tangent) const noexcept {
+  if (!table_ || !table_->has_frames()) return up_;
+  bool mirrored = false;
+  const glm::dvec3 n = table_->normal_at(at, distance, position, tangent, &mirrored);
+  if (!turned_) return n;
+  // After an odd number of mirror steps (reversals of the path) the turn about the tangent runs the
+  // other way. On a loop whose transport is a mirror, the rail's closing twist also differs from
+  // the table's (by the turn's double, wrapped as the twist is), spread by distance as the twist is.
+  double turn_cos = cos_, turn_sin = mirrored ? -sin_ : sin_;
+  if (loop_twist_delta_ != 0.0) {
+    const double fraction = at.segment == 0 && at.u <= 0.0 ? 0.0 : std::clamp(distance / length_, 0.0, 1.0);
+    const double turn = (mirrored ? -angle_ : angle_) + loop_twist_delta_ * fraction;
+    turn_cos = std::cos(turn);
+    turn_sin = std::sin(turn);
+  }
+  // Rodrigues with the turn's cosine and sine (n is perpendicular to the unit tangent).
+  return n * turn_cos + cross(tangent, n) * turn_sin + tangent * (dot(tangent, n) * (1.0 - turn_cos));
 }
 
 glm::dvec3 forward_axis_vector(ForwardAxis axis) noexcept {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -36,8 +37,20 @@ class RotationMinimizingFrames {
   /// does), so they are not evaluated again.
   glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
                        const glm::dvec3& tangent) const noexcept;
+  /// The same, and whether the transport from the start to `at` is a mirror rather than a rotation
+  /// (an odd number of steps where the path reversed and only one reflection could be made).
+  glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position, const glm::dvec3& tangent,
+                       bool* mirrored) const noexcept;
   /// The twist (radians) spread along a closed loop; 0 on an open path.
   double closing_twist() const noexcept { return twist_; }
+  /// Whether the transport once round a closed loop (seam included) is a mirror.
+  bool loop_mirrored() const noexcept { return loop_mirrored_; }
+  /// False for a path that never moves (normal_at then returns `up`).
+  bool has_frames() const noexcept { return !samples_.empty(); }
+  /// The normal at the path's start (the seeded one); `up` normalized on a path without frames.
+  glm::dvec3 first_normal() const noexcept { return samples_.empty() ? up_ : samples_.front().normal; }
+  /// Bytes of the baked table.
+  std::size_t memory_bytes() const noexcept { return samples_.capacity() * sizeof(Sample) + mirrored_.capacity() / 8; }
 
  private:
   struct Sample {
@@ -45,10 +58,47 @@ class RotationMinimizingFrames {
     double distance;
   };
   std::vector<Sample> samples_;  // segment-major, samples_per_segment + 1 per segment
+  std::vector<bool> mirrored_;   // per sample: transport from the start is a mirror (empty: never)
+  bool loop_mirrored_ = false;
   int per_segment_ = 16;
   double twist_ = 0.0;
   double length_ = 0.0;
   glm::dvec3 up_{0.0, 1.0, 0.0};
+};
+
+/// The up hint every shared frame table is seeded with (world +Y, the rail file's default `up`).
+inline constexpr glm::dvec3 kFrameTableUp{0.0, 1.0, 0.0};
+
+/// One rail's rotation-minimizing frames on a frame table shared by every rail of its path. The
+/// transport is the same for every rail on a path, and it commutes with a rotation about the
+/// tangent, so a rail seeded by another `up` has the table's normals turned about the tangent by
+/// one constant angle: the angle, at the path's start, from the table's first normal to the rail's.
+/// A rail whose first normal is the table's (every rail with the default up) reads the table as it
+/// is, bit for bit the frames a table of its own would give. A loop's closing twist is the table's
+/// (the same for every seed). Copyable and small: a shared pointer and the angle.
+class RailFrames {
+ public:
+  RailFrames() = default;
+  /// `table` is RotationMinimizingFrames(path, kFrameTableUp) of the rail's path (null on a path
+  /// without frames is allowed); `up` the rail's up hint.
+  RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, const BakedPath& path, const glm::dvec3& up);
+
+  /// The rail's unit normal at a location with its position and unit tangent, as
+  /// RotationMinimizingFrames::normal_at. A path that never moves gives the rail's `up`.
+  glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
+                       const glm::dvec3& tangent) const noexcept;
+  /// The shared table (null when the rail was built without frames).
+  const std::shared_ptr<const RotationMinimizingFrames>& table() const noexcept { return table_; }
+  /// The constant turn (radians) about the tangent from the table's frames to this rail's.
+  double seed_angle() const noexcept { return angle_; }
+
+ private:
+  std::shared_ptr<const RotationMinimizingFrames> table_;
+  glm::dvec3 up_{0.0, 1.0, 0.0};  // the rail's up, normalized
+  double angle_ = 0.0, cos_ = 1.0, sin_ = 0.0;
+  double loop_twist_delta_ = 0.0;  // the rail's closing twist minus the table's (mirrored loops)
+  double length_ = 0.0;
+  bool turned_ = false;  // false: the table's normals are the rail's exactly
 };
 
 /// The unit local axis of a ForwardAxis (e.g. kNegZ -> (0, 0, -1)).
