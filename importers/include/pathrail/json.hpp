@@ -1,7 +1,9 @@
 // pathrail::json: the rail file format, version 1 (docs/rail-file.md), read and
 // written with nlohmann-json. Reading validates everything (each path with RawPath::validate, each
 // rail with RawRail::validate and against its path); errors carry the JSON pointer, e.g.
-// "/paths/2/points/7: expected 3 numbers, got 2". No exception escapes.
+// "/paths/2/points/7: expected 3 numbers, got 2", and follow the importers' error-location
+// convention (pathrail/import.hpp, docs/importers.md). No exception escapes. This header also
+// gives ImportReport and write_file_atomic (from pathrail/import.hpp).
 #pragma once
 
 #include <cstddef>
@@ -9,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pathrail/import.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "pathrail/path/raw_path.hpp"
 #include "pathrail/rail/raw_rail.hpp"
@@ -25,13 +28,6 @@ struct RailFile {
   const RawPath* find_path(std::string_view name) const noexcept;
   /// The rail with this name, or nullptr.
   const RawRail* find_rail(std::string_view name) const noexcept;
-};
-
-/// Warnings collected while importing, each "location: message". Today the only warning is a field
-/// the format does not know, or one that does not belong to the kind or mode in use (e.g. `speed`
-/// in `keys` timing): "/rails/0/timing/speed: unknown field". Appended only when the read succeeds.
-struct ImportReport {
-  std::vector<std::string> warnings;
 };
 
 /// Limits that keep a hostile file from exhausting memory or the stack, and how strict to be. Each
@@ -54,14 +50,18 @@ struct JsonReadOptions {
 
 /// Parses rail-file text. Locations are JSON pointers ("/rails/0/timing/speed"); syntax errors have
 /// an empty location and name the byte offset in the message. Only the first error is reported; on
-/// any error nothing is returned but the error (import is all-or-nothing). Never throws.
+/// any error nothing is returned but the error (import is all-or-nothing). Warnings (unknown
+/// fields) are appended to `report` when the read succeeds. Never throws.
 Result<RailFile> read_rail_json(std::string_view text, const JsonReadOptions& options = {},
                                 ImportReport* report = nullptr);
 
-/// Reads and parses a file; the error's location is prefixed by nothing, and callers print
-/// "FILE: location: message". Fails with kIoError if it cannot be opened or read or is not a
-/// regular file (the message names the file and the system's reason; the location is empty), and
-/// with kLimitExceeded if fstat says it is larger than max_file_bytes (checked before reading).
+/// Reads and parses a file. An error about the file itself has the file name as its location and
+/// the reason as its message (pathrail/import.hpp): kIoError if it cannot be opened or read or is
+/// not a regular file ("rail.json: cannot open: No such file or directory"), kLimitExceeded if
+/// fstat says it is larger than max_file_bytes (checked before reading) or it grows past it while
+/// being read. Errors inside the text are as read_rail_json's (JSON pointers, never the file
+/// name): callers print "FILE: location: message", or to_string() alone when location() is the
+/// file name.
 Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptions& options = {},
                                 ImportReport* report = nullptr);
 
@@ -73,12 +73,5 @@ Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptio
 /// dimensions is not 2 or 3 or a 2D path has a non-zero z; with kWrongType on a name that is not
 /// valid UTF-8. Never throws.
 Result<std::string> write_rail_json(const RailFile& file);
-
-/// Writes bytes to `filename` atomically (POSIX): a temporary file in the same folder (mkstemp),
-/// written whole, fsync'ed, given the old target's permissions (0644 for a new file), then renamed
-/// over the target. On any failure the old target is untouched, the temporary is unlinked, and the
-/// result is kIoError whose message names the file and the system's reason. Never throws. A
-/// symbolic link at `filename` is replaced by the file, not followed.
-Status write_file_atomic(const std::string& filename, std::string_view bytes);
 
 }  // namespace pathrail

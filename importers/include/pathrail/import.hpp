@@ -1,0 +1,50 @@
+// pathrail::import: what the importers (pathrail::json, pathrail::gltf) share and callers see:
+// ImportReport, the atomic file writer, and one convention for error locations (docs/importers.md).
+//
+// Error locations. A Status from an importer says where in two fields, and the file name is in at
+// most one of them:
+//  - An error about the file a reader was asked to read, as a whole (it cannot be opened or read,
+//    is not a regular file, is larger than the size limit), has that file's name as its location()
+//    and a message() that does not repeat it: location "rail.json", message "cannot open: No such
+//    file or directory"; to_string() is "rail.json: cannot open: No such file or directory".
+//  - Every other error is located inside the document (a JSON pointer "/paths/2/points/7" for rail
+//    files, a glTF object "animations[0].samplers[2].input" for glTF) or has an empty location
+//    (syntax errors, in-memory size limits), and never names the file: callers print
+//    "FILE: " + to_string(), or to_string() alone when location() is the file name.
+//  - A file the document refers to (a glTF buffer's external uri) is named in the message of an
+//    error located at the referring object: "buffers[0].uri: /assets/limit.bin: 208 bytes, more
+//    than the limit of 207".
+// The writers (write_file_atomic, write_gltf_file) have an empty location and name the file they
+// write in the message ("cannot write out.json: Permission denied"), as before.
+// Warnings follow the same rule: "location: message", the location inside the document.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pathrail/core/status.hpp"
+
+namespace pathrail {
+
+/// Warnings collected while importing, each "location: message" (the location inside the document,
+/// as for errors). Rail files warn about fields the format does not know, or that do not belong to
+/// the kind or mode in use ("/rails/0/timing/speed: unknown field"); glTF about extensions accepted
+/// without support, channels ignored, unused samplers and what tinygltf says ("tinygltf: ...").
+/// A reader appends to the report only when the read succeeds.
+struct ImportReport {
+  std::vector<std::string> warnings;
+
+  /// Appends "location: message", or the message alone when the location is empty.
+  void warn(const std::string& location, const std::string& message);
+};
+
+/// Writes bytes to `filename` atomically: a temporary file in the same folder, written whole,
+/// flushed to disk (fsync), given the old target's permissions (0644 for a new file), then renamed
+/// over the target. On any failure the old target is untouched, the temporary is removed, and the
+/// result is kIoError whose message names the file and the system's reason (the location is
+/// empty). Never throws. A symbolic link at `filename` is replaced by the file, not followed.
+/// The operating-system calls are in one file (importers/common/src/posix_file.cpp).
+Status write_file_atomic(const std::string& filename, std::string_view bytes);
+
+}  // namespace pathrail

@@ -1,0 +1,212 @@
+// Rail-file reader, part 3: the top level of the document, the rails checked against their baked
+// paths, and the entry points read_rail_json / read_rail_file (json.hpp). The SAX pre-pass (depth,
+// duplicate keys, string sizes, syntax) and the file reader are the importers' shared ones; no
+// exception escapes: nlohmann's are caught at the boundary.
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <new>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "json_reader.hpp"
+#include "pathrail/importers/file_read.hpp"
+#include "pathrail/importers/sax_prepass.hpp"
+#include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
+
+namespace pathrail {
+
+const RawPath* RailFile::find_path(std::string_view name) const noexcept {
+  for (const RawPath& p : paths) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+const RawRail* RailFile::find_rail(std::string_view name) const noexcept {
+  for (const RawRail& r : rails) {
+    if (r.name == name) return &r;
+  }
+  return nullptr;
+}
+
+namespace json_reader {
+
+using NameIndex = std::unordered_map<std::string, std::size_t>;
+
+Status Reader::read_file(const Json& root, RailFile* out) {
+  if (!root.is_object()) return wrong_type("", "an object at the top level", root);
+
+  const Json* version = find_field(root, "pathrail");
+  if (!version) return missing("", "pathrail");
+  if (!version->is_number_integer()) return wrong_type("/pathrail", "the integer format version 1", *version);
+  const bool is_one =
+      version->is_number_unsigned() ? version->get<std::uint64_t>() == 1 : version->get<std::int64_t>() == 1;
+  if (!is_one) {
+    return Status(ErrorCode::kUnsupported, "/pathrail",
+                  "unsupported format version " + version->dump() + " (this reader knows version 1)");
+  }
+
+  const Json* paths = find_field(root, "paths");
+  if (!paths) return missing("", "paths");
+  if (Status s = check_array(*paths, "/paths", options_.max_paths, "paths"); !s.ok()) return s;
+  const Json* rails = find_field(root, "rails");
+  if (rails) {
+    if (Status s = check_array(*rails, "/rails", options_.max_paths, "rails"); !s.ok()) return s;
+  }
+  if (Status s = unknown_fields(root, "", {"pathrail", "paths", "rails"}); !s.ok()) return s;
+
+  NameIndex path_index, rail_index;
+  if (Status s = read_paths(*paths, out, &path_index); !s.ok()) return s;
+  if (rails) {
+    if (Status s = read_rails(*rails, out, &rail_index); !s.ok()) return s;
+  }
+  if (Status s = check_rails(*out, path_index, rail_index); !s.ok()) return s;
+  // Follow timing (extension): each target rail exists and follow rails form no cycle.
+  std::vector<std::size_t> follow_order;
+  return order_follow_rails(out->rails, &follow_order);
+}
+
+// Paths: map, validate, unique names.
+Status Reader::read_paths(const Json& paths, RailFile* out, NameIndex* index) {
+  out->paths.reserve(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const std::string pointer = child("/paths", i);
+    RawPath path;
+    if (Status s = read_path(paths[i], pointer, &path); !s.ok()) return s;
+    if (Status s = path.validate(); !s.ok()) return nest(s, pointer);
+    const auto inserted = index->emplace(path.name, i);
+    if (!inserted.second) {
+      return Status(ErrorCode::kDuplicateName, child(pointer, "name"),
+                    "path name \"" + path.name + "\" is already used by /paths/" + std::to_string(inserted.first->second));
+    }
+    out->paths.push_back(std::move(path));
+  }
+  return Status();
+}
+
+// Rails: map, validate, unique names.
+Status Reader::read_rails(const Json& rails, RailFile* out, NameIndex* index) {
+  out->rails.reserve(rails.size());
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    const std::string pointer = child("/rails", i);
+    RawRail rail;
+    if (Status s = read_rail(rails[i], pointer, &rail); !s.ok()) return s;
+    if (Status s = rail.validate(); !s.ok()) return nest(s, pointer);
+    const auto inserted = index->emplace(rail.name, i);
+    if (!inserted.second) {
+      return Status(ErrorCode::kDuplicateName, child(pointer, "name"),
+                    "rail name \"" + rail.name + "\" is already used by /rails/" + std::to_string(inserted.first->second));
+    }
+    out->rails.push_back(std::move(rail));
+  }
+  return Status();
+}
+
+// References, then each rail against its baked path (each path built once, with the caller's
+// BuildOptions).
+Status Reader::check_rails(const RailFile& file, const NameIndex& path_index, const NameIndex& rail_index) {
+  std::vector<std::optional<BakedPath>> baked(file.paths.size());
+  for (std::size_t i = 0; i < file.rails.size(); ++i) {
+    const RawRail& rail = file.rails[i];
+    const std::string pointer = child("/rails", i);
+    const auto found = path_index.find(rail.path);
+    if (found == path_index.end()) {
+      return Status(ErrorCode::kUnresolvedName, child(pointer, "path"), "no path named \"" + rail.path + "\"");
+    }
+    const std::string& target = rail.orientation.target_rail;
+    if (rail.orientation.mode == OrientationMode::kLookAt && !target.empty() && rail_index.find(target) == rail_index.end()) {
+      return Status(ErrorCode::kUnresolvedName, pointer + "/orientation/target_rail", "no rail named \"" + target + "\"");
+    }
+    const std::size_t p = found->second;
+    if (!baked[p]) {
+      Result<BakedPath> built = build_path(file.paths[p], options_.build);
+      if (!built.ok()) return nest(built.status(), child("/paths", p));
+      baked[p].emplace(std::move(built).value());
+    }
+    if (Status s = validate_rail_against_path(rail, *baked[p]); !s.ok()) return nest(s, pointer);
+  }
+  return Status();
+}
+
+namespace {
+
+const importers::SaxDialect kDialect = {pointer_member, pointer_element, too_deep_message, duplicate_key_message,
+                                        /*report_syntax_errors=*/true};
+
+Result<RailFile> read_text(std::string_view text, const JsonReadOptions& options, ImportReport* report) {
+  if (text.size() > options.max_file_bytes) {
+    return Status(ErrorCode::kLimitExceeded, "",
+                  "input of " + std::to_string(text.size()) + " bytes is larger than the limit of " +
+                      std::to_string(options.max_file_bytes));
+  }
+  importers::SaxLimits limits;
+  limits.max_depth = options.max_depth;
+  limits.max_string_bytes = options.max_string_bytes;
+  if (Status s = importers::sax_prepass(text, limits, kDialect); !s.ok()) return s;
+  // The pre-pass bounded the depth, so the DOM (and its recursive destructor) is safe.
+  const Json root = Json::parse(text.begin(), text.end());
+  Reader reader(options);
+  RailFile file;
+  if (Status s = reader.read_file(root, &file); !s.ok()) return s;
+  if (report) {
+    report->warnings.insert(report->warnings.end(), reader.report.warnings.begin(), reader.report.warnings.end());
+  }
+  return file;
+}
+
+// A file-level error in the rail format's words, located at the file (pathrail/import.hpp).
+Status file_error(const std::string& filename, const importers::FileReadError& e, std::size_t max_bytes) {
+  using Kind = importers::FileReadError::Kind;
+  const auto located = [&](ErrorCode code, std::string message) {
+    return importers::file_status(code, filename, std::move(message));
+  };
+  switch (e.kind) {
+    case Kind::kNone: break;
+    case Kind::kOpen: return located(ErrorCode::kIoError, "cannot open: " + importers::system_reason(e.system_error));
+    case Kind::kStat: return located(ErrorCode::kIoError, "cannot stat: " + importers::system_reason(e.system_error));
+    case Kind::kNotRegular: return located(ErrorCode::kIoError, "cannot read: not a regular file");
+    case Kind::kTooLarge:
+      return located(ErrorCode::kLimitExceeded, "the file is " + std::to_string(e.size) +
+                                                    " bytes, larger than the limit of " + std::to_string(max_bytes));
+    case Kind::kGrew:
+      return located(ErrorCode::kLimitExceeded, "the file grew larger than the limit of " + std::to_string(max_bytes) +
+                                                    " bytes while being read");
+    case Kind::kRead: return located(ErrorCode::kIoError, "cannot read: " + importers::system_reason(e.system_error));
+    case Kind::kOutOfMemory: return located(ErrorCode::kLimitExceeded, "out of memory while reading");
+  }
+  return Status();
+}
+
+}  // namespace
+
+}  // namespace json_reader
+
+Result<RailFile> read_rail_json(std::string_view text, const JsonReadOptions& options, ImportReport* report) {
+  try {
+    return json_reader::read_text(text, options, report);
+  } catch (const nlohmann::json::parse_error& e) {
+    return Status(ErrorCode::kParseError, "",
+                  "syntax error at byte " + std::to_string(e.byte) + ": " + importers::json_exception_detail(e.what()));
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::kLimitExceeded, "", "out of memory while reading the rail file");
+  } catch (const std::exception& e) {
+    return Status(ErrorCode::kParseError, "", std::string("cannot read the rail file: ") + e.what());
+  } catch (...) {
+    return Status(ErrorCode::kParseError, "", "cannot read the rail file: unknown exception");
+  }
+}
+
+Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptions& options, ImportReport* report) {
+  std::string text;
+  const importers::FileReadError e = importers::read_regular_file(filename, options.max_file_bytes, &text);
+  if (e.failed()) return json_reader::file_error(filename, e, options.max_file_bytes);
+  return read_rail_json(text, options, report);
+}
+
+}  // namespace pathrail

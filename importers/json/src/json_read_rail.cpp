@@ -1,0 +1,310 @@
+// Rail-file reader, part 2: rails, with their timing, orientation, roll, scale, camera and markers
+// (json_reader.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "json_reader.hpp"
+
+namespace pathrail::json_reader {
+
+Status Reader::read_ease(const Json& v, const std::string& pointer, Ease* ease) {
+  if (v.is_string()) {
+    const std::string& name = v.get_ref<const std::string&>();
+    if (!parse_ease_name(name, ease)) {
+      return unknown_value(pointer, "ease", name, "linear, smoothstep, ease-in, ease-out, ease-in-out or [x1, y1, x2, y2]");
+    }
+    return Status();
+  }
+  if (v.is_array()) {
+    double c[4];
+    if (Status s = get_numbers(v, pointer, 4, c); !s.ok()) return s;
+    ease->kind = Ease::Kind::kCubicBezier;
+    ease->bezier = {c[0], c[1], c[2], c[3]};
+    ease->name.clear();
+    return Status();
+  }
+  return wrong_type(pointer, "an ease name or [x1, y1, x2, y2]", v);
+}
+
+// mode and start, then the mode's own fields.
+Status Reader::read_timing(const Json& v, const std::string& pointer, RailTiming* timing) {
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  const Json* mode = find_field(v, "mode");
+  if (!mode) return missing(pointer, "mode");
+  std::string mode_name;
+  if (Status s = get_string(*mode, child(pointer, "mode"), &mode_name); !s.ok()) return s;
+  if (!parse_timing_mode(mode_name, &timing->mode)) {
+    return unknown_value(child(pointer, "mode"), "timing mode", mode_name,
+                         "keys, speed, duration, distance-keys, profile or follow");
+  }
+  if (const Json* start = find_field(v, "start")) {
+    if (Status s = get_number(*start, child(pointer, "start"), &timing->start); !s.ok()) return s;
+    timing->start_given = true;
+  }
+  return read_timing_mode_fields(v, pointer, timing);
+}
+
+Status Reader::read_timing_mode_fields(const Json& v, const std::string& pointer, RailTiming* timing) {
+  switch (timing->mode) {
+    case TimingMode::kKeys: return unknown_fields(v, pointer, {"mode", "start"});
+    case TimingMode::kSpeed: {
+      const Json* speed = find_field(v, "speed");
+      if (!speed) return missing(pointer, "speed");
+      if (Status s = get_number(*speed, child(pointer, "speed"), &timing->speed); !s.ok()) return s;
+      return unknown_fields(v, pointer, {"mode", "start", "speed"});
+    }
+    case TimingMode::kDuration: {
+      const Json* duration = find_field(v, "duration");
+      if (!duration) return missing(pointer, "duration");
+      if (Status s = get_number(*duration, child(pointer, "duration"), &timing->duration); !s.ok()) return s;
+      if (const Json* ease = find_field(v, "ease")) {
+        if (Status s = read_ease(*ease, child(pointer, "ease"), &timing->ease); !s.ok()) return s;
+      }
+      return unknown_fields(v, pointer, {"mode", "start", "duration", "ease"});
+    }
+    case TimingMode::kDistanceKeys: {
+      const Json* keys = find_field(v, "keys");
+      if (!keys) return missing(pointer, "keys");
+      if (Status s = read_pairs(*keys, child(pointer, "keys"), &timing->distance_keys); !s.ok()) return s;
+      return unknown_fields(v, pointer, {"mode", "start", "keys"});
+    }
+    case TimingMode::kProfile: return read_profile_timing(v, pointer, timing);
+    case TimingMode::kFollow: return read_follow_timing(v, pointer, timing);
+  }
+  return Status();
+}
+
+// Extension: max_speed and max_acceleration required, max_jerk / max_lateral_acceleration optional.
+Status Reader::read_profile_timing(const Json& v, const std::string& pointer, RailTiming* timing) {
+  const std::pair<const char*, double*> required[] = {{"max_speed", &timing->max_speed},
+                                                       {"max_acceleration", &timing->max_acceleration}};
+  for (const auto& [name, out] : required) {
+    const Json* limit = find_field(v, name);
+    if (!limit) return missing(pointer, name);
+    if (Status s = get_number(*limit, child(pointer, name), out); !s.ok()) return s;
+  }
+  if (const Json* jerk = find_field(v, "max_jerk")) {
+    if (Status s = get_number(*jerk, child(pointer, "max_jerk"), &timing->max_jerk); !s.ok()) return s;
+    timing->has_max_jerk = true;
+  }
+  if (const Json* lateral = find_field(v, "max_lateral_acceleration")) {
+    const std::string where = child(pointer, "max_lateral_acceleration");
+    if (Status s = get_number(*lateral, where, &timing->max_lateral_acceleration); !s.ok()) return s;
+    timing->has_max_lateral_acceleration = true;
+  }
+  return unknown_fields(v, pointer,
+                        {"mode", "start", "max_speed", "max_acceleration", "max_jerk", "max_lateral_acceleration"});
+}
+
+// Extension: target_rail and smoothing_time required; max_speed, rate, window optional. The start
+// is the target's: a `start` here is not used (an unknown field).
+Status Reader::read_follow_timing(const Json& v, const std::string& pointer, RailTiming* timing) {
+  timing->start = 0.0;
+  timing->start_given = false;
+  const Json* target = find_field(v, "target_rail");
+  if (!target) return missing(pointer, "target_rail");
+  if (Status s = get_name(*target, child(pointer, "target_rail"), &timing->target_rail); !s.ok()) return s;
+  const Json* smoothing = find_field(v, "smoothing_time");
+  if (!smoothing) return missing(pointer, "smoothing_time");
+  if (Status s = get_number(*smoothing, child(pointer, "smoothing_time"), &timing->smoothing_time); !s.ok()) {
+    return s;
+  }
+  const std::tuple<const char*, double*, bool*> optional[] = {{"max_speed", &timing->max_speed, &timing->has_max_speed},
+                                                               {"rate", &timing->rate, &timing->has_rate},
+                                                               {"window", &timing->window, &timing->has_window}};
+  for (const auto& [name, out, given] : optional) {
+    const Json* f = find_field(v, name);
+    if (!f) continue;
+    if (Status s = get_number(*f, child(pointer, name), out); !s.ok()) return s;
+    *given = true;
+  }
+  return unknown_fields(v, pointer, {"mode", "target_rail", "smoothing_time", "max_speed", "rate", "window"});
+}
+
+// mode, forward and (except for keys) up, then the mode's own fields.
+Status Reader::read_orientation(const Json& v, const std::string& pointer, RailOrientation* o) {
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  if (const Json* mode = find_field(v, "mode")) {
+    std::string mode_name;
+    if (Status s = get_string(*mode, child(pointer, "mode"), &mode_name); !s.ok()) return s;
+    if (!parse_orientation_mode(mode_name, &o->mode)) {
+      return unknown_value(child(pointer, "mode"), "orientation mode", mode_name, "rmf, tangent, look-at or keys");
+    }
+  }
+  if (const Json* forward = find_field(v, "forward")) {
+    std::string axis;
+    if (Status s = get_string(*forward, child(pointer, "forward"), &axis); !s.ok()) return s;
+    if (!parse_forward_axis(axis, &o->forward)) {
+      return unknown_value(child(pointer, "forward"), "forward axis", axis, "-z, +z, -x, +x, -y or +y");
+    }
+  }
+  if (o->mode != OrientationMode::kKeys) {
+    if (const Json* up = find_field(v, "up")) {
+      if (Status s = get_vec3(*up, child(pointer, "up"), &o->up); !s.ok()) return s;
+    }
+  }
+  switch (o->mode) {
+    case OrientationMode::kRmf:
+    case OrientationMode::kTangent: return unknown_fields(v, pointer, {"mode", "forward", "up"});
+    case OrientationMode::kLookAt: return read_look_at(v, pointer, o);
+    case OrientationMode::kKeys: return read_orientation_keys(v, pointer, o);
+  }
+  return Status();
+}
+
+Status Reader::read_look_at(const Json& v, const std::string& pointer, RailOrientation* o) {
+  if (const Json* target = find_field(v, "target")) {
+    if (Status s = get_vec3(*target, child(pointer, "target"), &o->target); !s.ok()) return s;
+    o->has_target = true;
+  }
+  if (const Json* target_rail = find_field(v, "target_rail")) {
+    if (Status s = get_name(*target_rail, child(pointer, "target_rail"), &o->target_rail); !s.ok()) return s;
+  }
+  return unknown_fields(v, pointer, {"mode", "forward", "up", "target", "target_rail"});
+}
+
+// rotations (one per knot, x, y, z, w as in glTF) and the interpolation between them.
+Status Reader::read_orientation_keys(const Json& v, const std::string& pointer, RailOrientation* o) {
+  const Json* rotations = find_field(v, "rotations");
+  if (!rotations) return missing(pointer, "rotations");
+  const std::string list_pointer = child(pointer, "rotations");
+  if (Status s = check_array(*rotations, list_pointer, options_.max_points_per_path, "rotations"); !s.ok()) return s;
+  o->rotations.reserve(rotations->size());
+  for (std::size_t i = 0; i < rotations->size(); ++i) {
+    double c[4];  // file order x, y, z, w (glTF); glm::dquat's constructor takes w first
+    if (Status s = get_numbers((*rotations)[i], child(list_pointer, i), 4, c); !s.ok()) return s;
+    o->rotations.push_back(glm::dquat(c[3], c[0], c[1], c[2]));
+  }
+  if (const Json* interpolation = find_field(v, "interpolation")) {
+    std::string name;
+    if (Status s = get_string(*interpolation, child(pointer, "interpolation"), &name); !s.ok()) return s;
+    if (!parse_rotation_interpolation(name, &o->interpolation)) {
+      return unknown_value(child(pointer, "interpolation"), "interpolation", name, "slerp or cubic");
+    }
+  }
+  return unknown_fields(v, pointer, {"mode", "forward", "rotations", "interpolation"});
+}
+
+Status Reader::read_scale(const Json& v, const std::string& pointer, std::vector<std::pair<double, glm::dvec3>>* out) {
+  if (Status s = check_array(v, pointer, options_.max_points_per_path, "keys"); !s.ok()) return s;
+  out->reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Json& key = v[i];
+    const std::string key_pointer = child(pointer, i);
+    if (!key.is_array()) return wrong_type(key_pointer, "[distance, [sx, sy, sz]]", key);
+    if (key.size() != 2) {
+      return Status(ErrorCode::kWrongType, key_pointer,
+                    "expected [distance, [sx, sy, sz]] (2 elements), got " + std::to_string(key.size()) + " elements");
+    }
+    double d = 0.0;
+    glm::dvec3 s3;
+    if (Status s = get_number(key[0], child(key_pointer, std::size_t{0}), &d); !s.ok()) return s;
+    if (Status s = get_vec3(key[1], child(key_pointer, std::size_t{1}), &s3); !s.ok()) return s;
+    out->emplace_back(d, s3);
+  }
+  return Status();
+}
+
+Status Reader::read_camera(const Json& v, const std::string& pointer, RailCamera* camera) {
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  const char* names[] = {"yfov", "znear", "zfar"};
+  double* values[] = {&camera->yfov, &camera->znear, &camera->zfar};
+  for (int k = 0; k < 3; ++k) {
+    if (const Json* f = find_field(v, names[k])) {
+      if (Status s = get_number(*f, child(pointer, names[k]), values[k]); !s.ok()) return s;
+    }
+  }
+  if (const Json* keys = find_field(v, "yfov_keys")) {
+    if (Status s = read_pairs(*keys, child(pointer, "yfov_keys"), &camera->yfov_keys); !s.ok()) return s;
+  }
+  return unknown_fields(v, pointer, {"yfov", "znear", "zfar", "yfov_keys"});
+}
+
+// Markers (extension): [{"name": N, "distance": D} or {"name": N, "key": K}, ...].
+Status Reader::read_markers(const Json& v, const std::string& pointer, std::vector<RailMarker>* out) {
+  if (Status s = check_array(v, pointer, options_.max_points_per_path, "markers"); !s.ok()) return s;
+  out->reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    RailMarker marker;
+    if (Status s = read_marker(v[i], child(pointer, i), &marker); !s.ok()) return s;
+    out->push_back(std::move(marker));
+  }
+  return Status();
+}
+
+// One marker: a name and exactly one of distance and key; key a non-negative integer (a knot index).
+Status Reader::read_marker(const Json& m, const std::string& item, RailMarker* marker) {
+  if (Status s = expect_object(m, item); !s.ok()) return s;
+  const Json* name = find_field(m, "name");
+  if (!name) return missing(item, "name");
+  if (Status s = get_name(*name, child(item, "name"), &marker->name); !s.ok()) return s;
+  const Json* distance = find_field(m, "distance");
+  const Json* key = find_field(m, "key");
+  if (distance && key) {
+    return Status(ErrorCode::kUnsupported, child(item, "key"), "give either `distance` or `key`, not both");
+  }
+  if (!distance && !key) {
+    return Status(ErrorCode::kMissingField, child(item, "distance"), "a marker needs `distance` or `key`");
+  }
+  if (distance) {
+    if (Status s = get_number(*distance, child(item, "distance"), &marker->distance); !s.ok()) return s;
+  } else {
+    const bool integer = key->is_number_unsigned() || (key->is_number_integer() && key->get<std::int64_t>() >= 0);
+    if (!integer && key->is_number()) {
+      return Status(ErrorCode::kWrongType, child(item, "key"), "expected a knot index (an integer >= 0), got " + key->dump());
+    }
+    if (!integer) return wrong_type(child(item, "key"), "a knot index (an integer >= 0)", *key);
+    const std::uint64_t k = key->get<std::uint64_t>();
+    if (k > options_.max_points_per_path) {
+      return Status(ErrorCode::kOutOfRange, child(item, "key"), "knot " + std::to_string(k) + " does not exist");
+    }
+    marker->key = static_cast<std::size_t>(k);
+  }
+  return unknown_fields(m, item, {"name", "distance", "key"});
+}
+
+Status Reader::read_rail(const Json& v, const std::string& pointer, RawRail* rail) {
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  const Json* name = find_field(v, "name");
+  if (!name) return missing(pointer, "name");
+  if (Status s = get_name(*name, child(pointer, "name"), &rail->name); !s.ok()) return s;
+  const Json* path = find_field(v, "path");
+  if (!path) return missing(pointer, "path");
+  if (Status s = get_name(*path, child(pointer, "path"), &rail->path); !s.ok()) return s;
+
+  if (const Json* timing = find_field(v, "timing")) {
+    if (Status s = read_timing(*timing, child(pointer, "timing"), &rail->timing); !s.ok()) return s;
+  }
+  if (const Json* wrap = find_field(v, "wrap")) {
+    std::string wrap_name;
+    if (Status s = get_string(*wrap, child(pointer, "wrap"), &wrap_name); !s.ok()) return s;
+    if (!parse_wrap_mode(wrap_name, &rail->wrap)) {
+      return unknown_value(child(pointer, "wrap"), "wrap mode", wrap_name, "clamp, loop or ping-pong");
+    }
+  }
+  if (const Json* orientation = find_field(v, "orientation")) {
+    if (Status s = read_orientation(*orientation, child(pointer, "orientation"), &rail->orientation); !s.ok()) return s;
+  }
+  if (const Json* roll = find_field(v, "roll")) {
+    if (Status s = read_pairs(*roll, child(pointer, "roll"), &rail->roll); !s.ok()) return s;
+  }
+  if (const Json* scale = find_field(v, "scale")) {
+    if (Status s = read_scale(*scale, child(pointer, "scale"), &rail->scale); !s.ok()) return s;
+  }
+  if (const Json* camera = find_field(v, "camera")) {
+    if (Status s = read_camera(*camera, child(pointer, "camera"), &rail->camera); !s.ok()) return s;
+    rail->has_camera = true;
+  }
+  if (const Json* markers = find_field(v, "markers")) {
+    if (Status s = read_markers(*markers, child(pointer, "markers"), &rail->markers); !s.ok()) return s;
+  }
+  return unknown_fields(v, pointer, {"name", "path", "timing", "wrap", "orientation", "roll", "scale", "camera", "markers"});
+}
+
+}  // namespace pathrail::json_reader
