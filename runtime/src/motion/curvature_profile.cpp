@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "detail/vec_math.hpp"
 
@@ -231,7 +232,17 @@ class CurvatureProfileBuilder {
       cross(l0, l1 - l0, w[k - 1], ramp);
       cross(l0, l1 - l0, w[k] + ramp, -ramp);
       cross(w[k - 1], ramp, w[k] + ramp, -ramp);
-      std::sort(kinks, kinks + count);
+      // Ascending order by compare-and-swap (a 3-element sorting network): the same values in the
+      // same order as std::sort, whose code for longer ranges made g++ 12 -O2/-O3 report a false
+      // -Warray-bounds on this 3-element array. The kinks are finite and positive (no NaN or -0).
+      auto order = [&](int i, int j) {
+        if (kinks[j] < kinks[i]) std::swap(kinks[i], kinks[j]);
+      };
+      if (count >= 2) order(0, 1);
+      if (count == 3) {
+        order(1, 2);
+        order(0, 1);
+      }
       for (int c = 0; c < count; ++c) {
         if (c > 0 && (kinks[c] - kinks[c - 1]) * ds <= min_ds_) continue;
         out_d.push_back(d[k - 1] + kinks[c] * ds);
