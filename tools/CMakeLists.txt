@@ -8,6 +8,9 @@ add_library(pathrail_tools
   src/forward_difference.cpp
   src/subdivision_curve.cpp
   src/svg.cpp
+  src/svg_canvas.cpp
+  src/svg_layers.cpp
+  src/svg_scene.cpp
 )
 add_library(pathrail::tools ALIAS pathrail_tools)
 set_target_properties(pathrail_tools PROPERTIES EXPORT_NAME tools OUTPUT_NAME pathrail_tools)
