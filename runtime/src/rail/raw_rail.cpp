@@ -5,7 +5,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "detail/vec_math.hpp"
 
@@ -38,23 +41,91 @@ int first_non_finite(const glm::dvec3& v) {
   return -1;
 }
 
+// The failures the checks below share; `what` names the quantity ("speed", "distance").
+Status not_finite(std::string location, const std::string& what) {
+  return Status(ErrorCode::kNotFinite, std::move(location), what + " must be finite");
+}
+
+Status negative_distance(std::string location, double distance) {
+  return Status(ErrorCode::kOutOfRange, std::move(location), "distance " + number_text(distance) + " is negative");
+}
+
+// kNotIncreasing: "time 2 does not increase (previous key 0 is at 3)", `how` being "does not
+// increase" or "decreases".
+Status out_of_order(std::string location, const char* what, double value, const char* how, std::size_t previous_key,
+                    double previous_value) {
+  return Status(ErrorCode::kNotIncreasing, std::move(location),
+                std::string(what) + " " + number_text(value) + " " + how + " (previous key " +
+                    std::to_string(previous_key) + " is at " + number_text(previous_value) + ")");
+}
+
+// A field at `location` ("timing/speed") called `name` ("speed") in the message.
+Status check_finite(double value, const char* location, const char* name) {
+  if (!std::isfinite(value)) return not_finite(location, name);
+  return Status();
+}
+
+Status check_positive(double value, const char* location, const char* name) {
+  if (Status s = check_finite(value, location, name); !s.ok()) return s;
+  if (!(value > 0.0)) {
+    return Status(ErrorCode::kOutOfRange, location, std::string(name) + " must be > 0, got " + number_text(value));
+  }
+  return Status();
+}
+
+Status check_non_negative(double value, const char* location, const char* name) {
+  if (Status s = check_finite(value, location, name); !s.ok()) return s;
+  if (!(value >= 0.0)) {
+    return Status(ErrorCode::kOutOfRange, location, std::string(name) + " must be >= 0, got " + number_text(value));
+  }
+  return Status();
+}
+
+// A field that may be absent: checked only when given.
+struct OptionalField {
+  const char* location;
+  const char* name;
+  bool given;
+  double value;
+};
+
+// Each field given finite and > 0, in order.
+Status check_positive_fields(std::initializer_list<OptionalField> fields) {
+  for (const OptionalField& f : fields) {
+    if (!f.given) continue;
+    if (Status s = check_positive(f.value, f.location, f.name); !s.ok()) return s;
+  }
+  return Status();
+}
+
+// Finite components; the location names the first that is not ("orientation/up/1").
+Status check_finite3(const glm::dvec3& v, const std::string& location, const char* name) {
+  if (const int c = first_non_finite(v); c >= 0) return not_finite(location + "/" + std::to_string(c), name);
+  return Status();
+}
+
+// The value of key i of the distance list `what` (roll, camera/yfov_keys: a number; scale: three).
+Status check_key_value(double value, const char* what, std::size_t i) {
+  if (!std::isfinite(value)) return not_finite(index_location(what, i, 1), "value");
+  return Status();
+}
+
+Status check_key_value(const glm::dvec3& scale, const char* what, std::size_t i) {
+  if (finite3(scale)) return Status();
+  return check_finite3(scale, index_location(what, i, 1), "scale");
+}
+
 // Keys [[distance, value], ...] over distance: finite, distances >= 0 and strictly increasing.
 // `what` names the list ("roll", "camera/yfov_keys").
-Status check_distance_list(const std::vector<std::pair<double, double>>& keys, const char* what) {
+template <typename Value>
+Status check_distance_list(const std::vector<std::pair<double, Value>>& keys, const char* what) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const double d = keys[i].first;
-    if (!std::isfinite(d)) return Status(ErrorCode::kNotFinite, index_location(what, i, 0), "distance must be finite");
-    if (!std::isfinite(keys[i].second)) {
-      return Status(ErrorCode::kNotFinite, index_location(what, i, 1), "value must be finite");
-    }
-    if (!(d >= 0.0)) {
-      return Status(ErrorCode::kOutOfRange, index_location(what, i, 0),
-                    "distance " + number_text(d) + " is negative");
-    }
+    if (!std::isfinite(d)) return not_finite(index_location(what, i, 0), "distance");
+    if (Status s = check_key_value(keys[i].second, what, i); !s.ok()) return s;
+    if (!(d >= 0.0)) return negative_distance(index_location(what, i, 0), d);
     if (i > 0 && !(d > keys[i - 1].first)) {
-      return Status(ErrorCode::kNotIncreasing, index_location(what, i, 0),
-                    "distance " + number_text(d) + " does not increase (previous key " + std::to_string(i - 1) +
-                        " is at " + number_text(keys[i - 1].first) + ")");
+      return out_of_order(index_location(what, i, 0), "distance", d, "does not increase", i - 1, keys[i - 1].first);
     }
   }
   return Status();
@@ -62,6 +133,205 @@ Status check_distance_list(const std::vector<std::pair<double, double>>& keys, c
 
 constexpr double kUnitQuatTolerance = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
+
+// Timing, by mode.
+
+Status check_cubic_ease(const Ease& ease) {
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!std::isfinite(ease.bezier[i])) return not_finite(index_location("timing/ease", i), "ease values");
+  }
+  for (std::size_t i : {std::size_t{0}, std::size_t{2}}) {
+    const double x = ease.bezier[i];
+    if (!(x >= 0.0 && x <= 1.0)) {
+      return Status(ErrorCode::kOutOfRange, index_location("timing/ease", i),
+                    "cubic-bezier x values must be in [0, 1], got " + number_text(x));
+    }
+  }
+  return Status();
+}
+
+Status check_duration_timing(const RailTiming& timing) {
+  if (Status s = check_positive(timing.duration, "timing/duration", "duration"); !s.ok()) return s;
+  if (timing.ease.kind == Ease::Kind::kCubicBezier) return check_cubic_ease(timing.ease);
+  return Status();
+}
+
+// [[t, d], ...]: finite, t strictly increasing, d >= 0 and non-decreasing.
+Status check_time_distance_keys(const std::vector<std::pair<double, double>>& keys) {
+  if (keys.size() < 2) {
+    return Status(ErrorCode::kTooFewPoints, "timing/keys",
+                  "distance-keys timing needs at least 2 keys, got " + std::to_string(keys.size()));
+  }
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const double t = keys[i].first;
+    const double d = keys[i].second;
+    if (!std::isfinite(t)) return not_finite(index_location("timing/keys", i, 0), "time");
+    if (!std::isfinite(d)) return not_finite(index_location("timing/keys", i, 1), "distance");
+    if (i > 0 && !(t > keys[i - 1].first)) {
+      return out_of_order(index_location("timing/keys", i, 0), "time", t, "does not increase", i - 1, keys[i - 1].first);
+    }
+    if (!(d >= 0.0)) return negative_distance(index_location("timing/keys", i, 1), d);
+    if (i > 0 && !(d >= keys[i - 1].second)) {
+      return out_of_order(index_location("timing/keys", i, 1), "distance", d, "decreases", i - 1, keys[i - 1].second);
+    }
+  }
+  return Status();
+}
+
+Status check_profile_timing(const RailTiming& timing) {
+  // Each limit given must be finite and positive; the optional two cannot be combined.
+  if (Status s = check_positive_fields({
+          {"timing/max_speed", "max_speed", true, timing.max_speed},
+          {"timing/max_acceleration", "max_acceleration", true, timing.max_acceleration},
+          {"timing/max_jerk", "max_jerk", timing.has_max_jerk, timing.max_jerk},
+          {"timing/max_lateral_acceleration", "max_lateral_acceleration", timing.has_max_lateral_acceleration,
+           timing.max_lateral_acceleration},
+      });
+      !s.ok()) {
+    return s;
+  }
+  if (timing.has_max_jerk && timing.has_max_lateral_acceleration) {
+    return Status(ErrorCode::kUnsupported, "timing/max_jerk",
+                  "max_jerk cannot be combined with max_lateral_acceleration (the curvature-limited "
+                  "profile is acceleration-limited)");
+  }
+  return Status();
+}
+
+// Extension: the auto-dolly's options; whether target_rail names another rail (and forms no follow
+// cycle) needs the other rails: order_follow_rails() in rail_check.hpp.
+Status check_follow_timing(const RailTiming& timing, const std::string& rail_name) {
+  if (timing.target_rail.empty()) {
+    return Status(ErrorCode::kMissingField, "timing/target_rail", "follow timing needs `target_rail`");
+  }
+  if (timing.target_rail == rail_name) {
+    return Status(ErrorCode::kUnresolvedName, "timing/target_rail",
+                  "rail \"" + rail_name + "\" cannot follow itself");
+  }
+  if (Status s = check_non_negative(timing.smoothing_time, "timing/smoothing_time", "smoothing_time"); !s.ok()) {
+    return s;
+  }
+  if (Status s = check_positive_fields({
+          {"timing/max_speed", "max_speed", timing.has_max_speed, timing.max_speed},
+          {"timing/rate", "rate", timing.has_rate, timing.rate},
+      });
+      !s.ok()) {
+    return s;
+  }
+  if (timing.has_window) return check_non_negative(timing.window, "timing/window", "window");
+  return Status();
+}
+
+Status check_timing(const RailTiming& timing, const std::string& rail_name) {
+  if (Status s = check_finite(timing.start, "timing/start", "start"); !s.ok()) return s;
+  switch (timing.mode) {
+    case TimingMode::kKeys: break;
+    case TimingMode::kSpeed: return check_positive(timing.speed, "timing/speed", "speed");
+    case TimingMode::kDuration: return check_duration_timing(timing);
+    case TimingMode::kDistanceKeys: return check_time_distance_keys(timing.distance_keys);
+    case TimingMode::kProfile: return check_profile_timing(timing);
+    case TimingMode::kFollow: return check_follow_timing(timing, rail_name);
+  }
+  return Status();
+}
+
+// Orientation, by mode.
+
+Status check_look_at(const RailOrientation& o, const std::string& rail_name) {
+  const bool has_rail = !o.target_rail.empty();
+  if (o.has_target && has_rail) {
+    return Status(ErrorCode::kUnsupported, "orientation/target_rail", "look-at takes `target` or `target_rail`, not both");
+  }
+  if (!o.has_target && !has_rail) {
+    return Status(ErrorCode::kMissingField, "orientation/target", "look-at needs `target` [x, y, z] or `target_rail`");
+  }
+  if (o.has_target) return check_finite3(o.target, "orientation/target", "target");
+  if (o.target_rail == rail_name) {
+    return Status(ErrorCode::kUnresolvedName, "orientation/target_rail",
+                  "rail \"" + rail_name + "\" cannot look at itself");
+  }
+  return Status();
+}
+
+Status check_rotation_keys(const std::vector<glm::dquat>& rotations) {
+  if (rotations.empty()) {
+    return Status(ErrorCode::kMissingField, "orientation/rotations",
+                  "keys orientation needs `rotations`, one quaternion [x, y, z, w] per knot");
+  }
+  for (std::size_t i = 0; i < rotations.size(); ++i) {
+    const glm::dquat& q = rotations[i];
+    // File order is x, y, z, w.
+    const double c[4] = {q.x, q.y, q.z, q.w};
+    for (int k = 0; k < 4; ++k) {
+      if (!std::isfinite(c[k])) {
+        return not_finite(index_location("orientation/rotations", i, k), "quaternion components");
+      }
+    }
+    const double length = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    if (!(std::fabs(length - 1.0) <= kUnitQuatTolerance)) {
+      return Status(ErrorCode::kOutOfRange, index_location("orientation/rotations", i),
+                    "not a unit quaternion (length " + number_text(length) + ", allowed 1 +- 0.001)");
+    }
+  }
+  return Status();
+}
+
+Status check_orientation(const RailOrientation& o, const std::string& rail_name) {
+  if (Status s = check_finite3(o.up, "orientation/up", "up"); !s.ok()) return s;
+  if (o.up.x == 0.0 && o.up.y == 0.0 && o.up.z == 0.0) {
+    return Status(ErrorCode::kOutOfRange, "orientation/up", "up must not be the zero vector");
+  }
+  if (o.mode == OrientationMode::kLookAt) return check_look_at(o, rail_name);
+  if (o.mode == OrientationMode::kKeys) return check_rotation_keys(o.rotations);
+  return Status();
+}
+
+bool valid_yfov(double yfov) { return yfov > 0.0 && yfov < kPi; }
+
+Status yfov_out_of_range(std::string location, double yfov) {
+  return Status(ErrorCode::kOutOfRange, std::move(location),
+                "yfov must be in (0, pi) radians, got " + number_text(yfov));
+}
+
+Status check_camera(const RailCamera& camera) {
+  if (Status s = check_finite(camera.yfov, "camera/yfov", "yfov"); !s.ok()) return s;
+  if (!valid_yfov(camera.yfov)) return yfov_out_of_range("camera/yfov", camera.yfov);
+  if (Status s = check_positive(camera.znear, "camera/znear", "znear"); !s.ok()) return s;
+  if (Status s = check_finite(camera.zfar, "camera/zfar", "zfar"); !s.ok()) return s;
+  if (!(camera.zfar > camera.znear)) {
+    return Status(ErrorCode::kOutOfRange, "camera/zfar",
+                  "zfar must be > znear (" + number_text(camera.znear) + "), got " + number_text(camera.zfar));
+  }
+  if (Status s = check_distance_list(camera.yfov_keys, "camera/yfov_keys"); !s.ok()) return s;
+  for (std::size_t i = 0; i < camera.yfov_keys.size(); ++i) {
+    const double v = camera.yfov_keys[i].second;
+    if (!valid_yfov(v)) return yfov_out_of_range(index_location("camera/yfov_keys", i, 1), v);
+  }
+  return Status();
+}
+
+// Names appear unquoted in `sample --crossings` CSV (docs/cli.md: no quoting).
+bool csv_safe(const std::string& name) {
+  for (const char c : name) {
+    if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+  }
+  return true;
+}
+
+// Markers (extension): named, at a finite distance >= 0 or at a knot (checked against the path in
+// rail_check.cpp).
+Status check_marker(const RailMarker& m, std::size_t i) {
+  const std::string where = index_location("markers", i);
+  if (m.name.empty()) return Status(ErrorCode::kMissingField, where + "/name", "a marker needs a non-empty name");
+  if (!csv_safe(m.name)) {
+    return Status(ErrorCode::kOutOfRange, where + "/name",
+                  "a marker name may not contain commas, quotes or control characters");
+  }
+  if (m.key) return Status();
+  if (!std::isfinite(m.distance)) return not_finite(where + "/distance", "distance");
+  if (!(m.distance >= 0.0)) return negative_distance(where + "/distance", m.distance);
+  return Status();
+}
 
 }  // namespace
 
@@ -92,255 +362,15 @@ bool parse_ease_name(const std::string& name, Ease* out) noexcept {
 Status RawRail::validate() const {
   if (name.empty()) return Status(ErrorCode::kMissingField, "name", "a rail needs a non-empty name");
   if (path.empty()) return Status(ErrorCode::kMissingField, "path", "a rail needs the name of its path");
-
-  // Timing.
-  if (!std::isfinite(timing.start)) return Status(ErrorCode::kNotFinite, "timing/start", "start must be finite");
-  switch (timing.mode) {
-    case TimingMode::kKeys: break;
-    case TimingMode::kSpeed:
-      if (!std::isfinite(timing.speed)) return Status(ErrorCode::kNotFinite, "timing/speed", "speed must be finite");
-      if (!(timing.speed > 0.0)) {
-        return Status(ErrorCode::kOutOfRange, "timing/speed",
-                      "speed must be > 0, got " + number_text(timing.speed));
-      }
-      break;
-    case TimingMode::kDuration: {
-      if (!std::isfinite(timing.duration)) {
-        return Status(ErrorCode::kNotFinite, "timing/duration", "duration must be finite");
-      }
-      if (!(timing.duration > 0.0)) {
-        return Status(ErrorCode::kOutOfRange, "timing/duration",
-                      "duration must be > 0, got " + number_text(timing.duration));
-      }
-      if (timing.ease.kind == Ease::Kind::kCubicBezier) {
-        for (std::size_t i = 0; i < 4; ++i) {
-          if (!std::isfinite(timing.ease.bezier[i])) {
-            return Status(ErrorCode::kNotFinite, index_location("timing/ease", i), "ease values must be finite");
-          }
-        }
-        for (std::size_t i : {std::size_t{0}, std::size_t{2}}) {
-          const double x = timing.ease.bezier[i];
-          if (!(x >= 0.0 && x <= 1.0)) {
-            return Status(ErrorCode::kOutOfRange, index_location("timing/ease", i),
-                          "cubic-bezier x values must be in [0, 1], got " + number_text(x));
-          }
-        }
-      }
-      break;
-    }
-    case TimingMode::kDistanceKeys: {
-      const auto& keys = timing.distance_keys;
-      if (keys.size() < 2) {
-        return Status(ErrorCode::kTooFewPoints, "timing/keys",
-                      "distance-keys timing needs at least 2 keys, got " + std::to_string(keys.size()));
-      }
-      for (std::size_t i = 0; i < keys.size(); ++i) {
-        const double t = keys[i].first;
-        const double d = keys[i].second;
-        if (!std::isfinite(t)) return Status(ErrorCode::kNotFinite, index_location("timing/keys", i, 0), "time must be finite");
-        if (!std::isfinite(d)) {
-          return Status(ErrorCode::kNotFinite, index_location("timing/keys", i, 1), "distance must be finite");
-        }
-        if (i > 0 && !(t > keys[i - 1].first)) {
-          return Status(ErrorCode::kNotIncreasing, index_location("timing/keys", i, 0),
-                        "time " + number_text(t) + " does not increase (previous key " + std::to_string(i - 1) +
-                            " is at " + number_text(keys[i - 1].first) + ")");
-        }
-        if (!(d >= 0.0)) {
-          return Status(ErrorCode::kOutOfRange, index_location("timing/keys", i, 1),
-                        "distance " + number_text(d) + " is negative");
-        }
-        if (i > 0 && !(d >= keys[i - 1].second)) {
-          return Status(ErrorCode::kNotIncreasing, index_location("timing/keys", i, 1),
-                        "distance " + number_text(d) + " decreases (previous key " + std::to_string(i - 1) +
-                            " is at " + number_text(keys[i - 1].second) + ")");
-        }
-      }
-      break;
-    }
-    case TimingMode::kProfile: {
-      // Each limit given must be finite and positive; the optional two cannot be combined.
-      struct Limit {
-        const char* location;
-        const char* what;
-        bool given;
-        double value;
-      };
-      const Limit limits[] = {
-          {"timing/max_speed", "max_speed", true, timing.max_speed},
-          {"timing/max_acceleration", "max_acceleration", true, timing.max_acceleration},
-          {"timing/max_jerk", "max_jerk", timing.has_max_jerk, timing.max_jerk},
-          {"timing/max_lateral_acceleration", "max_lateral_acceleration", timing.has_max_lateral_acceleration,
-           timing.max_lateral_acceleration},
-      };
-      for (const Limit& l : limits) {
-        if (!l.given) continue;
-        if (!std::isfinite(l.value)) return Status(ErrorCode::kNotFinite, l.location, std::string(l.what) + " must be finite");
-        if (!(l.value > 0.0)) {
-          return Status(ErrorCode::kOutOfRange, l.location,
-                        std::string(l.what) + " must be > 0, got " + number_text(l.value));
-        }
-      }
-      if (timing.has_max_jerk && timing.has_max_lateral_acceleration) {
-        return Status(ErrorCode::kUnsupported, "timing/max_jerk",
-                      "max_jerk cannot be combined with max_lateral_acceleration (the curvature-limited "
-                      "profile is acceleration-limited)");
-      }
-      break;
-    }
-    case TimingMode::kFollow: {
-      // Extension: the auto-dolly's options; whether target_rail names another rail (and
-      // forms no follow cycle) needs the other rails: order_follow_rails() in rail_check.hpp.
-      if (timing.target_rail.empty()) {
-        return Status(ErrorCode::kMissingField, "timing/target_rail", "follow timing needs `target_rail`");
-      }
-      if (timing.target_rail == name) {
-        return Status(ErrorCode::kUnresolvedName, "timing/target_rail", "rail \"" + name + "\" cannot follow itself");
-      }
-      if (!std::isfinite(timing.smoothing_time)) {
-        return Status(ErrorCode::kNotFinite, "timing/smoothing_time", "smoothing_time must be finite");
-      }
-      if (!(timing.smoothing_time >= 0.0)) {
-        return Status(ErrorCode::kOutOfRange, "timing/smoothing_time",
-                      "smoothing_time must be >= 0, got " + number_text(timing.smoothing_time));
-      }
-      struct Positive {
-        const char* location;
-        const char* what;
-        bool given;
-        double value;
-        bool zero_allowed;
-      };
-      const Positive options[] = {
-          {"timing/max_speed", "max_speed", timing.has_max_speed, timing.max_speed, false},
-          {"timing/rate", "rate", timing.has_rate, timing.rate, false},
-          {"timing/window", "window", timing.has_window, timing.window, true},
-      };
-      for (const Positive& o : options) {
-        if (!o.given) continue;
-        if (!std::isfinite(o.value)) return Status(ErrorCode::kNotFinite, o.location, std::string(o.what) + " must be finite");
-        if (!(o.zero_allowed ? o.value >= 0.0 : o.value > 0.0)) {
-          return Status(ErrorCode::kOutOfRange, o.location,
-                        std::string(o.what) + (o.zero_allowed ? " must be >= 0, got " : " must be > 0, got ") +
-                            number_text(o.value));
-        }
-      }
-      break;
-    }
-  }
-
-  // Orientation.
-  const RailOrientation& o = orientation;
-  if (const int c = first_non_finite(o.up); c >= 0) {
-    return Status(ErrorCode::kNotFinite, "orientation/up/" + std::to_string(c), "up must be finite");
-  }
-  if (o.up.x == 0.0 && o.up.y == 0.0 && o.up.z == 0.0) {
-    return Status(ErrorCode::kOutOfRange, "orientation/up", "up must not be the zero vector");
-  }
-  if (o.mode == OrientationMode::kLookAt) {
-    const bool has_rail = !o.target_rail.empty();
-    if (o.has_target && has_rail) {
-      return Status(ErrorCode::kUnsupported, "orientation/target_rail",
-                    "look-at takes `target` or `target_rail`, not both");
-    }
-    if (!o.has_target && !has_rail) {
-      return Status(ErrorCode::kMissingField, "orientation/target",
-                    "look-at needs `target` [x, y, z] or `target_rail`");
-    }
-    if (o.has_target) {
-      if (const int c = first_non_finite(o.target); c >= 0) {
-        return Status(ErrorCode::kNotFinite, "orientation/target/" + std::to_string(c), "target must be finite");
-      }
-    }
-    if (has_rail && o.target_rail == name) {
-      return Status(ErrorCode::kUnresolvedName, "orientation/target_rail",
-                    "rail \"" + name + "\" cannot look at itself");
-    }
-  }
-  if (o.mode == OrientationMode::kKeys) {
-    if (o.rotations.empty()) {
-      return Status(ErrorCode::kMissingField, "orientation/rotations",
-                    "keys orientation needs `rotations`, one quaternion [x, y, z, w] per knot");
-    }
-    for (std::size_t i = 0; i < o.rotations.size(); ++i) {
-      const glm::dquat& q = o.rotations[i];
-      // File order is x, y, z, w.
-      const double c[4] = {q.x, q.y, q.z, q.w};
-      for (int k = 0; k < 4; ++k) {
-        if (!std::isfinite(c[k])) {
-          return Status(ErrorCode::kNotFinite, index_location("orientation/rotations", i, k),
-                        "quaternion components must be finite");
-        }
-      }
-      const double length = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
-      if (!(std::fabs(length - 1.0) <= kUnitQuatTolerance)) {
-        return Status(ErrorCode::kOutOfRange, index_location("orientation/rotations", i),
-                      "not a unit quaternion (length " + number_text(length) + ", allowed 1 +- 0.001)");
-      }
-    }
-  }
-
-  // Roll, scale, camera.
+  if (Status s = check_timing(timing, name); !s.ok()) return s;
+  if (Status s = check_orientation(orientation, name); !s.ok()) return s;
   if (Status s = check_distance_list(roll, "roll"); !s.ok()) return s;
-  for (std::size_t i = 0; i < scale.size(); ++i) {
-    const double d = scale[i].first;
-    if (!std::isfinite(d)) return Status(ErrorCode::kNotFinite, index_location("scale", i, 0), "distance must be finite");
-    if (!finite3(scale[i].second)) {
-      return Status(ErrorCode::kNotFinite,
-                    index_location("scale", i, 1) + "/" + std::to_string(first_non_finite(scale[i].second)),
-                    "scale must be finite");
-    }
-    if (!(d >= 0.0)) {
-      return Status(ErrorCode::kOutOfRange, index_location("scale", i, 0), "distance " + number_text(d) + " is negative");
-    }
-    if (i > 0 && !(d > scale[i - 1].first)) {
-      return Status(ErrorCode::kNotIncreasing, index_location("scale", i, 0),
-                    "distance " + number_text(d) + " does not increase (previous key " + std::to_string(i - 1) +
-                        " is at " + number_text(scale[i - 1].first) + ")");
-    }
-  }
+  if (Status s = check_distance_list(scale, "scale"); !s.ok()) return s;
   if (has_camera) {
-    if (!std::isfinite(camera.yfov)) return Status(ErrorCode::kNotFinite, "camera/yfov", "yfov must be finite");
-    if (!(camera.yfov > 0.0 && camera.yfov < kPi)) {
-      return Status(ErrorCode::kOutOfRange, "camera/yfov",
-                    "yfov must be in (0, pi) radians, got " + number_text(camera.yfov));
-    }
-    if (!std::isfinite(camera.znear)) return Status(ErrorCode::kNotFinite, "camera/znear", "znear must be finite");
-    if (!(camera.znear > 0.0)) {
-      return Status(ErrorCode::kOutOfRange, "camera/znear", "znear must be > 0, got " + number_text(camera.znear));
-    }
-    if (!std::isfinite(camera.zfar)) return Status(ErrorCode::kNotFinite, "camera/zfar", "zfar must be finite");
-    if (!(camera.zfar > camera.znear)) {
-      return Status(ErrorCode::kOutOfRange, "camera/zfar",
-                    "zfar must be > znear (" + number_text(camera.znear) + "), got " + number_text(camera.zfar));
-    }
-    if (Status s = check_distance_list(camera.yfov_keys, "camera/yfov_keys"); !s.ok()) return s;
-    for (std::size_t i = 0; i < camera.yfov_keys.size(); ++i) {
-      const double v = camera.yfov_keys[i].second;
-      if (!(v > 0.0 && v < kPi)) {
-        return Status(ErrorCode::kOutOfRange, index_location("camera/yfov_keys", i, 1),
-                      "yfov must be in (0, pi) radians, got " + number_text(v));
-      }
-    }
+    if (Status s = check_camera(camera); !s.ok()) return s;
   }
-  // Markers (extension): named, at a finite distance >= 0 or at a knot (checked against the path
-  // in rail_check.cpp).
   for (std::size_t i = 0; i < markers.size(); ++i) {
-    const RailMarker& m = markers[i];
-    const std::string where = index_location("markers", i);
-    if (m.name.empty()) return Status(ErrorCode::kMissingField, where + "/name", "a marker needs a non-empty name");
-    // Names appear unquoted in `sample --crossings` CSV (docs/cli.md: no quoting).
-    for (const char c : m.name) {
-      if (c == ',' || c == '"' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-        return Status(ErrorCode::kOutOfRange, where + "/name",
-                      "a marker name may not contain commas, quotes or control characters");
-      }
-    }
-    if (m.key) continue;
-    if (!std::isfinite(m.distance)) return Status(ErrorCode::kNotFinite, where + "/distance", "distance must be finite");
-    if (!(m.distance >= 0.0)) {
-      return Status(ErrorCode::kOutOfRange, where + "/distance", "distance " + number_text(m.distance) + " is negative");
-    }
+    if (Status s = check_marker(markers[i], i); !s.ok()) return s;
   }
   return Status();
 }
