@@ -21,14 +21,47 @@ pathrail_set_warnings(pathrail_header_check_cxx17)
 
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# Install this build, then build and run a consumer with find_package(pathrail CONFIG REQUIRED).
+# Install this build, then build and run consumers against it: the full one (find_package without
+# COMPONENTS, pathrail::json), one asking only for the runtime and one for runtime + tools, both
+# with the importers' packages disabled (a machine without tinygltf and nlohmann-json); then the
+# components' finding and failing, configure only (run_components.cmake).
 if(PATHRAIL_INSTALL)
-  add_test(NAME package.find_package_consumer
-           COMMAND ${CMAKE_COMMAND} -DPATHRAIL_BUILD=${PROJECT_BINARY_DIR} -DWORK=${_work}/consumer
-                   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-                   -DSANITIZE=${PATHRAIL_SANITIZE} -DCONFIG=$<CONFIG>
+  set(_no_importer_packages "-DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=ON|-DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON")
+  set(_consumer_common -DPATHRAIL_BUILD=${PROJECT_BINARY_DIR} -DGENERATOR=${CMAKE_GENERATOR}
+                       -DSANITIZE=${PATHRAIL_SANITIZE} -DCONFIG=$<CONFIG>)
+  if(TARGET pathrail_json)
+    add_test(NAME package.find_package_consumer
+             COMMAND ${CMAKE_COMMAND} ${_consumer_common} -DWORK=${_work}/consumer
+                     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+    set_tests_properties(package.find_package_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  endif()
+  add_test(NAME package.runtime_only_consumer
+           COMMAND ${CMAKE_COMMAND} ${_consumer_common} -DWORK=${_work}/consumer_runtime
+                   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer_runtime
+                   "-DCONSUMER_ARGS=${_no_importer_packages}" -DEXECUTABLE=consumer_runtime
+                   "-DEXPECT=length 7, at 5: \\(3, 2, 0\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-  set_tests_properties(package.find_package_consumer PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  add_test(NAME package.runtime_tools_consumer
+           COMMAND ${CMAKE_COMMAND} ${_consumer_common} -DWORK=${_work}/consumer_tools
+                   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer_runtime
+                   "-DCONSUMER_ARGS=${_no_importer_packages}|-DCONSUMER_WITH_TOOLS=ON" -DEXECUTABLE=consumer_runtime
+                   "-DEXPECT=joins 1, knot 1: C0 G0"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+  set(_have_json OFF)
+  set(_have_gltf OFF)
+  if(TARGET pathrail_json)
+    set(_have_json ON)
+  endif()
+  if(TARGET pathrail_gltf)
+    set(_have_gltf ON)
+  endif()
+  add_test(NAME package.components
+           COMMAND ${CMAKE_COMMAND} ${_consumer_common} -DWORK=${_work}/components
+                   -DPROBE_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/components_probe -DHAVE_JSON=${_have_json} -DHAVE_GLTF=${_have_gltf}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_components.cmake)
+  set_tests_properties(package.runtime_only_consumer package.runtime_tools_consumer package.components
+                       PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The runtime builds with -fno-exceptions -fno-rtti and warnings as errors (with clang when present,
