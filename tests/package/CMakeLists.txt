@@ -64,6 +64,23 @@ if(PATHRAIL_INSTALL)
                        PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
+# Result<T>::value() on an error: the assert handler, then abort, whatever the build type. Built
+# with PATHRAIL_ASSERT on and with it off (test_result_value.cpp sets NDEBUG itself), so one ctest
+# run covers both.
+foreach(_asserts on off)
+  set(_name test_result_value_asserts_${_asserts})
+  add_executable(${_name} test_result_value.cpp)
+  target_link_libraries(${_name} PRIVATE pathrail::runtime doctest::doctest)
+  if(_asserts STREQUAL "on")
+    target_compile_definitions(${_name} PRIVATE PATHRAIL_TEST_ASSERTS=1)
+  else()
+    target_compile_definitions(${_name} PRIVATE PATHRAIL_TEST_ASSERTS=0)
+  endif()
+  pathrail_set_warnings(${_name})
+  add_test(NAME package.result_value_asserts_${_asserts} COMMAND ${_name})
+  set_tests_properties(package.result_value_asserts_${_asserts} PROPERTIES TIMEOUT 60)
+endforeach()
+
 # The runtime builds with -fno-exceptions -fno-rtti and warnings as errors (with clang when present,
 # so both compilers are exercised).
 find_program(PATHRAIL_CLANGXX NAMES clang++-14 clang++)

@@ -1,5 +1,7 @@
 #include "pathrail/core/status.hpp"
 
+#include <cstdlib>
+
 namespace pathrail {
 
 const char* error_code_name(ErrorCode code) noexcept {
@@ -34,5 +36,21 @@ Status Status::with_location_prefix(const std::string& prefix) const {
   if (ok()) return *this;
   return Status(code_, prefix + location_, message_);
 }
+
+namespace detail {
+void result_value_failed(const Status* error, const char* file, int line) noexcept {
+  std::string message = "Result::value() on an error";
+  if (error == nullptr) {
+    message += " (valueless)";
+  } else {
+    message += " (";
+    message += error_code_name(error->code());
+    message += "): ";
+    message += error->to_string();
+  }
+  assert_failed("ok()", message.c_str(), file, line);
+  std::abort();  // a replaced handler returned: never resume with no value
+}
+}  // namespace detail
 
 }  // namespace pathrail

@@ -1,6 +1,8 @@
 // PATHRAIL_ASSERT: checks for misuse of the API (a null pointer, an index out of range, a path that
 // was never built). Bad *data* is never an assert: it is a Status returned by validate() or a
-// builder. Asserts are on in Debug builds or with PATHRAIL_ENABLE_ASSERTS, off otherwise.
+// builder. Asserts are on in Debug builds or with PATHRAIL_ENABLE_ASSERTS, off otherwise. A few
+// misuses are checked in every build type, Release included (Result<T>::value() on an error, see
+// core/status.hpp): they call the same handler and then abort, even when a replaced handler returns.
 #pragma once
 
 namespace pathrail {

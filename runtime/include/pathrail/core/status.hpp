@@ -1,6 +1,12 @@
 // Status and Result<T>: how bad data is reported, without exceptions. A Status is ok, or carries an
 // error code, a message and a location (a JSON pointer such as "/paths/2/points/7", a key index, or
 // a glTF object such as "animations[0].samplers[2].input").
+//
+// Result<T>::value() (and *, ->) on a Result that holds an error is a misuse that is checked in every
+// build type, Release included, unlike PATHRAIL_ASSERT: it calls the assert handler (core/assert.hpp)
+// with the condition "ok()" and a message naming the error, e.g. "Result::value() on an error
+// (too-few-points): /paths/0/points: ...", then aborts. A replaced handler that returns does not
+// resume the caller: the program still aborts. Check ok() (or operator bool) first.
 #pragma once
 
 #include <string>
@@ -62,6 +68,13 @@ class [[nodiscard]] Status {
   std::string message_;
 };
 
+namespace detail {
+/// Result<T>::value() on an error (or on a valueless Result, `error` null): reports it through the
+/// assert handler and aborts if the handler returns. Out of line, so the check costs value() one
+/// comparison.
+[[noreturn]] void result_value_failed(const Status* error, const char* file, int line) noexcept;
+}  // namespace detail
+
 /// A value or a failed Status, shaped like std::expected so it can be swapped for it later.
 template <typename T>
 class [[nodiscard]] Result {
@@ -74,19 +87,10 @@ class [[nodiscard]] Result {
   bool ok() const noexcept { return std::holds_alternative<T>(storage_); }
   explicit operator bool() const noexcept { return ok(); }
 
-  /// The value; asserts ok().
-  T& value() & {
-    PATHRAIL_ASSERT(ok(), "Result::value() on an error");
-    return *std::get_if<T>(&storage_);
-  }
-  const T& value() const& {
-    PATHRAIL_ASSERT(ok(), "Result::value() on an error");
-    return *std::get_if<T>(&storage_);
-  }
-  T&& value() && {
-    PATHRAIL_ASSERT(ok(), "Result::value() on an error");
-    return std::move(*std::get_if<T>(&storage_));
-  }
+  /// The value. On an error: the assert handler, then abort, in every build type (see the top).
+  T& value() & { return *checked_value(); }
+  const T& value() const& { return *checked_value(); }
+  T&& value() && { return std::move(*checked_value()); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
   T& operator*() & { return value(); }
@@ -99,6 +103,17 @@ class [[nodiscard]] Result {
   }
 
  private:
+  T* checked_value() {
+    T* v = std::get_if<T>(&storage_);
+    if (v == nullptr) detail::result_value_failed(std::get_if<Status>(&storage_), __FILE__, __LINE__);
+    return v;
+  }
+  const T* checked_value() const {
+    const T* v = std::get_if<T>(&storage_);
+    if (v == nullptr) detail::result_value_failed(std::get_if<Status>(&storage_), __FILE__, __LINE__);
+    return v;
+  }
+
   std::variant<T, Status> storage_;
 };
 
