@@ -47,84 +47,14 @@ class RailBuilderAccess {
     rail.path_ = std::move(built).value();
     if (!(s = validate_rail_against_path(raw, rail.path_))) return s;
     const BakedPath& path = rail.path_;
-    const double length = path.length();
     rail.name_ = raw.name;
     rail.timing_mode_ = raw.timing.mode;
     rail.wrap_ = raw.wrap;
     rail.orientation_ = raw.orientation;
-    switch (raw.timing.mode) {
-      case TimingMode::kKeys:
-        rail.start_ = path.start_time() + raw.timing.start;
-        rail.duration_ = path.end_time() - path.start_time();
-        break;
-      case TimingMode::kSpeed:
-        rail.start_ = raw.timing.start;
-        rail.speed_ = raw.timing.speed;
-        rail.duration_ = length / raw.timing.speed;
-        break;
-      case TimingMode::kDuration:
-        rail.start_ = raw.timing.start;
-        rail.duration_ = raw.timing.duration;
-        rail.ease_ = raw.timing.ease;
-        break;
-      case TimingMode::kDistanceKeys:
-        rail.key_offset_ = raw.timing.distance_keys.front().first;
-        rail.start_ = rail.key_offset_ + raw.timing.start;
-        rail.duration_ = raw.timing.distance_keys.back().first - rail.key_offset_;
-        rail.distance_keys_ = MonotoneCubic(raw.timing.distance_keys);
-        break;
-      case TimingMode::kProfile: {
-        // The profile needs the baked path (its length; its curvature for a lateral limit).
-        Result<RailProfile> profile = make_rail_profile(profile_limits(raw.timing), path);
-        if (!profile) return profile.status().with_location_prefix("timing/");
-        auto curves = std::make_unique<detail::TimingCurves>();
-        curves->profile = std::move(profile).value();
-        rail.start_ = raw.timing.start;
-        rail.duration_ = curves->profile.duration();
-        rail.timing_curves_ = std::move(curves);
-        break;
-      }
-      case TimingMode::kFollow: {
-        // Extension: an auto-dolly simulated over the target's motion, at the target's
-        // times, so the rail moves exactly while its target does.
-        if (!follow_target) {
-          return Status(ErrorCode::kUnsupported, "timing/target_rail",
-                        "follow timing needs the rail it follows: build the rails together (build_rail_set)");
-        }
-        AutoDollyOptions dolly;
-        dolly.smoothing_time = raw.timing.smoothing_time;
-        if (raw.timing.has_max_speed) dolly.max_speed = raw.timing.max_speed;
-        if (raw.timing.has_window) dolly.tracker.window = raw.timing.window;
-        const BakedRail* target = follow_target;
-        Result<FollowTrack> track = bake_follow_track(
-            path, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
-            raw.timing.rate, dolly);
-        if (!track) return follow_bake_error(track.status());
-        auto curves = std::make_unique<detail::TimingCurves>();
-        curves->follow = std::move(track).value();
-        rail.timing_curves_ = std::move(curves);
-        rail.start_ = target->start_time();
-        rail.duration_ = target->duration();
-        break;
-      }
-    }
+    if (!(s = bake_timing(raw.timing, follow_target, &rail))) return s;
     rail.rmf_ = RotationMinimizingFrames(path, raw.orientation.up);
     if (raw.orientation.mode == OrientationMode::kKeys) bake_rotation_keys(raw.orientation, path.closed(), &rail);
-    const double period = path.closed() ? length : 0.0;
-    if (!raw.roll.empty()) {
-      rail.roll_ = KeyCurve<double>(raw.roll, period);
-      rail.has_roll_ = true;
-    }
-    if (!raw.scale.empty()) {
-      rail.scale_ = KeyCurve<glm::dvec3>(raw.scale, period);
-      rail.has_scale_ = true;
-    }
-    rail.has_camera_ = raw.has_camera;
-    rail.camera_ = raw.camera;
-    if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
-      rail.yfov_ = KeyCurve<double>(raw.camera.yfov_keys, period);
-      rail.has_yfov_keys_ = true;
-    }
+    bake_channels(raw, &rail);
     if (Status m = bake_markers(raw, &rail); !m.ok()) return m;
     return rail;
   }
@@ -134,6 +64,90 @@ class RailBuilderAccess {
   static std::vector<BakedRail>& rails_of(RailSet* set) { return set->rails_; }
 
  private:
+  // Start, duration and what maps time to distance, by the timing mode, over rail->path_.
+  static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail) {
+    const BakedPath& path = rail->path_;
+    switch (timing.mode) {
+      case TimingMode::kKeys:
+        rail->start_ = path.start_time() + timing.start;
+        rail->duration_ = path.end_time() - path.start_time();
+        break;
+      case TimingMode::kSpeed:
+        rail->start_ = timing.start;
+        rail->speed_ = timing.speed;
+        rail->duration_ = path.length() / timing.speed;
+        break;
+      case TimingMode::kDuration:
+        rail->start_ = timing.start;
+        rail->duration_ = timing.duration;
+        rail->ease_ = timing.ease;
+        break;
+      case TimingMode::kDistanceKeys:
+        rail->key_offset_ = timing.distance_keys.front().first;
+        rail->start_ = rail->key_offset_ + timing.start;
+        rail->duration_ = timing.distance_keys.back().first - rail->key_offset_;
+        rail->distance_keys_ = MonotoneCubic(timing.distance_keys);
+        break;
+      case TimingMode::kProfile: return bake_profile_timing(timing, rail);
+      case TimingMode::kFollow: return bake_follow_timing(timing, follow_target, rail);
+    }
+    return Status();
+  }
+
+  static Status bake_profile_timing(const RailTiming& timing, BakedRail* rail) {
+    // The profile needs the baked path (its length; its curvature for a lateral limit).
+    Result<RailProfile> profile = make_rail_profile(profile_limits(timing), rail->path_);
+    if (!profile) return profile.status().with_location_prefix("timing/");
+    auto curves = std::make_unique<detail::TimingCurves>();
+    curves->profile = std::move(profile).value();
+    rail->start_ = timing.start;
+    rail->duration_ = curves->profile.duration();
+    rail->timing_curves_ = std::move(curves);
+    return Status();
+  }
+
+  // Extension: an auto-dolly simulated over the target's motion, at the target's times, so the
+  // rail moves exactly while its target does.
+  static Status bake_follow_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail) {
+    if (!follow_target) {
+      return Status(ErrorCode::kUnsupported, "timing/target_rail",
+                    "follow timing needs the rail it follows: build the rails together (build_rail_set)");
+    }
+    AutoDollyOptions dolly;
+    dolly.smoothing_time = timing.smoothing_time;
+    if (timing.has_max_speed) dolly.max_speed = timing.max_speed;
+    if (timing.has_window) dolly.tracker.window = timing.window;
+    const BakedRail* target = follow_target;
+    Result<FollowTrack> track = bake_follow_track(
+        rail->path_, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
+        timing.rate, dolly);
+    if (!track) return follow_bake_error(track.status());
+    auto curves = std::make_unique<detail::TimingCurves>();
+    curves->follow = std::move(track).value();
+    rail->timing_curves_ = std::move(curves);
+    rail->start_ = target->start_time();
+    rail->duration_ = target->duration();
+    return Status();
+  }
+
+  // Roll, scale and the camera; key distances wrap with the period L on a closed path.
+  static void bake_channels(const RawRail& raw, BakedRail* rail) {
+    const double period = rail->path_.closed() ? rail->path_.length() : 0.0;
+    if (!raw.roll.empty()) {
+      rail->roll_ = KeyCurve<double>(raw.roll, period);
+      rail->has_roll_ = true;
+    }
+    if (!raw.scale.empty()) {
+      rail->scale_ = KeyCurve<glm::dvec3>(raw.scale, period);
+      rail->has_scale_ = true;
+    }
+    rail->has_camera_ = raw.has_camera;
+    rail->camera_ = raw.camera;
+    if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
+      rail->yfov_ = KeyCurve<double>(raw.camera.yfov_keys, period);
+      rail->has_yfov_keys_ = true;
+    }
+  }
   // bake_follow_track() names its arguments; the rail file names the timing fields.
   static Status follow_bake_error(const Status& s) {
     const std::string& at = s.location();
