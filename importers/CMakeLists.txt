@@ -5,7 +5,7 @@
 #                       that calls the operating system), the SAX limit pre-pass, ImportReport;
 #                       common/include holds the importers' internal headers (never installed)
 #   json/src/           pathrail::json, the rail-file reader and writer
-#   src/                pathrail::gltf, glTF 2.0 import and export
+#   gltf/src/           pathrail::gltf, glTF 2.0 import and export
 find_package(nlohmann_json CONFIG REQUIRED)
 
 set(_importers_public_include
@@ -50,16 +50,24 @@ pathrail_set_determinism(pathrail_json)
 find_package(TinyGLTF CONFIG)
 if(TinyGLTF_FOUND)
   add_library(pathrail_gltf
-    src/gltf_load.cpp
-    src/gltf_sample.cpp
-    src/gltf_rail.cpp
-    src/gltf_export.cpp
+    gltf/src/gltf_load.cpp
+    gltf/src/gltf_sandbox.cpp
+    gltf/src/gltf_prepass.cpp
+    gltf/src/gltf_glb.cpp
+    gltf/src/gltf_accessors.cpp
+    gltf/src/gltf_convert_nodes.cpp
+    gltf/src/gltf_convert_animations.cpp
+    gltf/src/gltf_frame.cpp
+    gltf/src/gltf_sample.cpp
+    gltf/src/gltf_rail.cpp
+    gltf/src/gltf_export.cpp
   )
   add_library(pathrail::gltf ALIAS pathrail_gltf)
   set_target_properties(pathrail_gltf PROPERTIES EXPORT_NAME gltf)
   target_compile_features(pathrail_gltf PUBLIC cxx_std_17)
-  target_include_directories(pathrail_gltf PUBLIC ${_importers_public_include})
-  target_link_libraries(pathrail_gltf PUBLIC pathrail::json pathrail::runtime
+  target_include_directories(pathrail_gltf PUBLIC ${_importers_public_include}
+                                           PRIVATE ${_importers_internal_include})
+  target_link_libraries(pathrail_gltf PUBLIC pathrail::import pathrail::runtime
                                       PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
   pathrail_set_warnings(pathrail_gltf)
   pathrail_set_determinism(pathrail_gltf)

@@ -332,8 +332,11 @@ TEST_SUITE("GltfCatalogue") {
     options.max_file_bytes = text.size();
     CHECK(read_gltf_file(file, options).ok());
     options.max_file_bytes = text.size() - 1;
-    const Seen s = expect_failure(read_gltf_file(file, options), ErrorCode::kLimitExceeded, "");
-    CHECK(s.message().find(file) == 0);  // names the file
+    // An error about the file itself is located at the file (pathrail/import.hpp); the message does
+    // not repeat its name, and to_string() reads as before.
+    const Seen s = expect_failure(read_gltf_file(file, options), ErrorCode::kLimitExceeded, file);
+    CHECK(s.message() == std::to_string(text.size()) + " bytes, more than the limit of " + std::to_string(text.size() - 1));
+    CHECK(s.status.to_string() == file + ": " + s.message());
   }
 
   TEST_CASE("limit: JSON nesting, 64 is read and 65 is kLimitExceeded, also for a smaller limit") {

@@ -7,7 +7,9 @@
 // with nlohmann-json), and everything tinygltf does not check (index ranges, accessor extents,
 // component types, counts per interpolation, times, duplicate targets, matrices on animated
 // nodes) is validated before anything is returned. Import is all-or-nothing; errors name the glTF
-// object ("animations[0].samplers[2].input: times not increasing at key 4"); no exception escapes.
+// object ("animations[0].samplers[2].input: times not increasing at key 4"), and an error about the
+// file itself is located at the file's name (the importers' convention, pathrail/import.hpp and
+// docs/importers.md); no exception escapes.
 //
 // Sampling follows the glTF 2.0 specification (3.11 and Appendix C) exactly: STEP, LINEAR (slerp on
 // the short arc for rotations), CUBICSPLINE (tangents times the key interval; rotations normalized);
@@ -25,6 +27,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "pathrail/import.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/path/raw_path.hpp"
 #include "pathrail/rail/raw_rail.hpp"
@@ -125,7 +128,8 @@ struct GltfDocument {
   std::vector<GltfCamera> cameras;
   std::vector<GltfAnimation> animations;
   /// Non-fatal findings, each "location: message" (an extension accepted without support, a
-  /// KHR_animation_pointer channel on a property this library does not animate, ...).
+  /// KHR_animation_pointer channel on a property this library does not animate, ...): the same
+  /// list the readers append to their ImportReport.
   std::vector<std::string> warnings;
 
   /// Index of the animation with this name, or, if `name_or_index` is a decimal number, that index;
@@ -183,18 +187,24 @@ struct GltfReadOptions {
 
 /// Parses glTF or GLB bytes already in memory (GLB when they start with "glTF"). `base_dir` is the
 /// folder external URIs resolve in (they may not leave it: `..`, absolute paths, symlinks out,
-/// non-regular and oversize files are refused); empty means external files are refused. Never
-/// throws; on failure nothing but the error is returned.
+/// non-regular and oversize files are refused: kLimitExceeded at "buffers[i].uri" whose message
+/// names the file); empty means external files are refused. Never throws; on failure nothing but
+/// the error is returned. On success the warnings (GltfDocument::warnings) are also appended to
+/// `report` when one is given.
 Result<GltfDocument> read_gltf_memory(std::string_view bytes, const std::string& base_dir,
-                                      const GltfReadOptions& options = {});
+                                      const GltfReadOptions& options = {}, ImportReport* report = nullptr);
 
-/// Reads a .gltf or .glb file (by content, not by extension). kIoError when it cannot be opened or
-/// is not a regular file, kLimitExceeded when larger than max_file_bytes; then as read_gltf_memory
-/// with the file's folder as base_dir.
+/// Reads a .gltf or .glb file (by content, not by extension). An error about the file itself has
+/// the file name as its location and the reason as its message: kIoError when it cannot be opened
+/// or read or is not a regular file ("scene.glb: cannot open: No such file or directory"),
+/// kLimitExceeded when larger than max_file_bytes ("scene.glb: 1363 bytes, more than the limit of
+/// 1362"); then as read_gltf_memory with the file's folder as base_dir (locations inside the
+/// document, never the file name: callers print "FILE: location: message").
 ///
 /// Both readers return the document in the application frame of options.up_axis and
 /// options.unit_scale (gltf_to_app, applied after validation); a bad unit_scale is kOutOfRange.
-Result<GltfDocument> read_gltf_file(const std::string& filename, const GltfReadOptions& options = {});
+Result<GltfDocument> read_gltf_file(const std::string& filename, const GltfReadOptions& options = {},
+                                    ImportReport* report = nullptr);
 
 /// Samples one sampler at `time` (seconds) into `out` (sampler.components numbers), per the spec:
 /// clamped outside [first, last] key; an exact key time gives the key's value as stored; STEP holds
@@ -282,7 +292,8 @@ Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& opt
 
 /// Exports (as export_gltf) and writes `filename` atomically (write_file_atomic): GLB for ".glb",
 /// embedded .gltf for ".gltf" (case-insensitive); other extensions are kUnsupported. On any error
-/// the old file is untouched.
+/// the old file is untouched. Errors about the file (its extension, and write_file_atomic's) have
+/// an empty location and name the file in the message; export errors are export_gltf's.
 Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExportOptions options = {});
 
 }  // namespace pathrail

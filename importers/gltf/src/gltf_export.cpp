@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pathrail/gltf.hpp"
-#include "pathrail/json.hpp"
+#include "pathrail/import.hpp"
 
 namespace pathrail {
 
