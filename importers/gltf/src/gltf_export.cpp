@@ -1,19 +1,22 @@
 // Rails out as glTF 2.0 (see gltf.hpp, export_gltf). The JSON is written here with nlohmann-json
 // (tinygltf 2.7.0 would write "node": -1 on pointer channels and "zfar": 0 on infinite cameras),
-// the binary buffer by hand; .glb or embedded .gltf.
+// the binary buffer by hand; .glb or embedded .gltf. Per rail: its node, a translation channel
+// (keyed or sampled), rotation / scale / yfov channels at the frame rate, and its camera.
 #include <algorithm>
-#include <cfloat>
 #include <cctype>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <exception>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_glb.hpp"
 #include "pathrail/gltf.hpp"
 #include "pathrail/import.hpp"
 
@@ -56,6 +59,32 @@ class BufferWriter {
   json* doc_;
   std::string bin_;
 };
+
+// The asset being written: the JSON, its buffer, and the one animation's samplers and channels.
+class ExportDoc {
+ public:
+  ExportDoc() : buffer(&doc) {
+    doc["asset"] = {{"version", "2.0"}, {"generator", "pathrail"}};
+    doc["bufferViews"] = json::array();
+    doc["accessors"] = json::array();
+    doc["nodes"] = json::array();
+  }
+  ExportDoc(const ExportDoc&) = delete;
+  ExportDoc& operator=(const ExportDoc&) = delete;
+
+  /// A sampler (input and output accessors) and the channel that drives `target` with it.
+  void add_channel(int input, int output, const char* interpolation, json target) {
+    samplers.push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", std::move(target)}});
+  }
+
+  json doc = json::object();
+  BufferWriter buffer;
+  json samplers = json::array(), channels = json::array(), cameras = json::array();
+  bool uses_pointer = false;
+};
+
+json node_target(int node, const char* path) { return {{"node", node}, {"path", path}}; }
 
 Status to_f32(double v, const std::string& where, float* out) {
   if (!std::isfinite(v)) return Status(ErrorCode::kNotFinite, where, "value is not finite");
@@ -114,10 +143,6 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-void put_u32(std::string* out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out->push_back(static_cast<char>((v >> (8 * i)) & 0xFFu));
-}
-
 // The key times of the sampled channels: every 1/fps from the start, then the end; for `keys`
 // timing the knot times too (so keyed orientations hit their keys).
 std::vector<double> frame_times(const BakedRail& rail, double fps) {
@@ -143,202 +168,255 @@ std::vector<double> frame_times(const BakedRail& rail, double fps) {
   return times;
 }
 
+// One rail being exported: where its errors are located, its motion's span, and the conversions.
+class RailExport {
+ public:
+  RailExport(const RailSet& set, std::size_t r, const GltfExportOptions& export_options)
+      : rail(set.rails()[r]),
+        options(export_options),
+        where("/rails/" + std::to_string(r)),
+        set_(set),
+        r_(r),
+        start_(rail.start_time()),
+        end_(rail.start_time() + rail.duration()),
+        clamp_(rail.wrap() == WrapMode::kClamp) {}
+
+  /// Samples the rail for a key at motion time t: at t rounded to float32, the time the key is
+  /// written with, so a player reading the key gets the rail's value at that very time (near a
+  /// cusp the orientation turns so fast that half a float ulp of time moved it by 0.01 rad: found
+  /// by fuzz_export_roundtrip); kept inside the motion. The very end of a looping rail is taken
+  /// just before it wraps round (its motion's last value, as on a clamped rail).
+  RailSample sample(double t) const {
+    double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
+    at = std::min(std::max(at, start_), end_);
+    if (!clamp_ && at >= end_ && rail.duration() > 0.0) at = std::nextafter(end_, -INFINITY);
+    return set_.sample(r_, at);
+  }
+
+  /// Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,
+  /// velocities) alike, since the map is linear.
+  glm::dvec3 vec_to_gltf(const glm::dvec3& v) const {
+    Transform t;
+    t.position = v;
+    return app_to_gltf(t, options.up_axis, options.unit_scale).position;
+  }
+
+  double start() const { return start_; }
+
+  const BakedRail& rail;
+  const GltfExportOptions& options;
+  const std::string where;  ///< "/rails/N", where its errors are located
+
+ private:
+  const RailSet& set_;
+  const std::size_t r_;
+  const double start_, end_;
+  const bool clamp_;
+};
+
+// Translation keys: times, values (CUBICSPLINE: in-tangent, value, out-tangent per key) and their
+// interpolation.
+struct TranslationKeys {
+  std::vector<double> times;
+  std::vector<float> values;
+  const char* interpolation = "CUBICSPLINE";
+};
+
+// `keys` timing: one key per knot with the Bézier form's tangents (out 3(P1 - P0) / dt, in
+// 3(P3 - P2) / dt); a step path: STEP keys at the knots.
+Status keyed_translation(const RailExport& rx, TranslationKeys* keys) {
+  const BakedPath& path = rx.rail.path();
+  const std::vector<double>& knots = path.knots();
+  const std::vector<BezierSegment>& seg = path.segments();
+  const std::size_t n = seg.size();
+  for (double k : knots) keys->times.push_back(rx.start() + (k - knots.front()));
+  if (path.kind() == PathKind::kStep) {
+    keys->interpolation = "STEP";
+    for (std::size_t k = 0; k < keys->times.size(); ++k)
+      if (Status s = push_vec(rx.vec_to_gltf(k < n ? seg[k].p[0] : path.end_point()), rx.where, &keys->values); !s) return s;
+    return Status();
+  }
+  for (std::size_t k = 0; k <= n; ++k) {
+    const glm::dvec3 in = k == 0 ? glm::dvec3(0.0) : 3.0 * (seg[k - 1].p[3] - seg[k - 1].p[2]) / (knots[k] - knots[k - 1]);
+    const glm::dvec3 out = k == n ? glm::dvec3(0.0) : 3.0 * (seg[k].p[1] - seg[k].p[0]) / (knots[k + 1] - knots[k]);
+    const glm::dvec3 value = k < n ? seg[k].p[0] : seg[n - 1].p[3];
+    for (const glm::dvec3& v : {in, value, out})
+      if (Status s = push_vec(rx.vec_to_gltf(v), rx.where, &keys->values); !s) return s;
+  }
+  return Status();
+}
+
+// Other timings: keys every 1/fps s over the motion (plus its end) with the rail's exact position
+// and velocity.
+Status sampled_translation(const RailExport& rx, TranslationKeys* keys) {
+  keys->times = frame_times(rx.rail, rx.options.fps);
+  for (double t : keys->times) {
+    const RailSample s = rx.sample(t);
+    for (const glm::dvec3& v : {s.velocity, s.transform.position, s.velocity})
+      if (Status st = push_vec(rx.vec_to_gltf(v), rx.where, &keys->values); !st) return st;
+  }
+  return Status();
+}
+
+Status write_translation(const RailExport& rx, int node_index, ExportDoc* out) {
+  TranslationKeys keys;
+  if (Status s = rx.rail.timing_mode() == TimingMode::kKeys ? keyed_translation(rx, &keys) : sampled_translation(rx, &keys);
+      !s)
+    return s;
+  // CUBICSPLINE needs two keys (found by fuzz_export_roundtrip: a zero-duration rail has one
+  // frame): one key is written as LINEAR with its value only.
+  if (keys.times.size() == 1 && keys.values.size() == 9 && std::string(keys.interpolation) == "CUBICSPLINE") {
+    keys.values = {keys.values[3], keys.values[4], keys.values[5]};
+    keys.interpolation = "LINEAR";
+  }
+  std::vector<float> times32;
+  if (Status s = times_to_f32(keys.times, rx.where + "/translation", &times32); !s) return s;
+  const int input = out->buffer.add(times32, "SCALAR", times32.size(), true);
+  const int output = out->buffer.add(keys.values, "VEC3", keys.values.size() / 3, false);
+  out->add_channel(input, output, keys.interpolation, node_target(node_index, "translation"));
+  return Status();
+}
+
+// The rail at the frame rate, in glTF's frame: rotations (kept in one hemisphere), scales and
+// yfov, and the first frame (the node's rest values and the camera's).
+struct FrameKeys {
+  std::vector<float> times, rotations, scales, yfovs;
+  bool scaled = false, yfov_changes = false;
+  RailSample first;
+  glm::dvec3 first_position{0.0};
+  glm::dquat first_rotation{1.0, 0.0, 0.0, 0.0};
+};
+
+Status sample_frames(const RailExport& rx, FrameKeys* f) {
+  const std::vector<double> frames = frame_times(rx.rail, rx.options.fps);
+  if (Status s = times_to_f32(frames, rx.where + "/rotation", &f->times); !s) return s;
+  glm::dquat previous(1.0, 0.0, 0.0, 0.0);
+  double first_yfov = 0.0;
+  for (std::size_t j = 0; j < frames.size(); ++j) {
+    const RailSample s = rx.sample(frames[j]);
+    Transform app = s.transform;
+    app.rotation = glm::normalize(app.rotation);
+    const Transform g = app_to_gltf(app, rx.options.up_axis, rx.options.unit_scale);
+    glm::dquat q = g.rotation;
+    if (j > 0 && glm::dot(q, previous) < 0.0) q = -q;  // one hemisphere: no long-way slerps
+    previous = q;
+    for (double c : {q.x, q.y, q.z, q.w}) {
+      float value = 0.0f;
+      if (Status st = to_f32(c, rx.where + "/rotation", &value); !st) return st;
+      f->rotations.push_back(value);
+    }
+    if (Status st = push_vec(g.scale, rx.where + "/scale", &f->scales); !st) return st;
+    if (g.scale != glm::dvec3(1.0)) f->scaled = true;
+    float fy = 0.0f;
+    if (Status st = to_f32(s.yfov, rx.where + "/camera/yfov", &fy); !st) return st;
+    f->yfovs.push_back(fy);
+    if (j == 0) {
+      f->first = s;
+      first_yfov = s.yfov;
+      f->first_position = g.position;
+      f->first_rotation = q;
+    } else if (s.yfov != first_yfov) {
+      f->yfov_changes = true;
+    }
+  }
+  return Status();
+}
+
+double f32(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+// A perspective camera with the first frame's values (a finite zfar), and its yfov channel through
+// KHR_animation_pointer when the yfov changes.
+Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, json* node, ExportDoc* out) {
+  const std::size_t camera_index = out->cameras.size();
+  float zn = 0.0f, zf = 0.0f;
+  if (Status st = to_f32(f.first.znear / rx.options.unit_scale, rx.where + "/camera/znear", &zn); !st) return st;
+  if (Status st = to_f32(f.first.zfar / rx.options.unit_scale, rx.where + "/camera/zfar", &zf); !st) return st;
+  if (!(zn > 0.0f) || !(zf > zn))
+    return Status(ErrorCode::kOutOfRange, rx.where + "/camera", "znear/zfar do not fit float32 as 0 < znear < zfar");
+  out->cameras.push_back({{"name", (*node)["name"]},
+                          {"type", "perspective"},
+                          {"perspective",
+                           {{"yfov", static_cast<double>(f.yfovs.front())},
+                            {"znear", static_cast<double>(zn)},
+                            {"zfar", static_cast<double>(zf)}}}});
+  (*node)["camera"] = camera_index;
+  if (f.yfov_changes) {
+    const int output = out->buffer.add(f.yfovs, "SCALAR", f.yfovs.size(), false);
+    const std::string pointer = "/cameras/" + std::to_string(camera_index) + "/perspective/yfov";
+    out->add_channel(frame_input, output, "LINEAR",
+                     {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}});
+    out->uses_pointer = true;
+  }
+  return Status();
+}
+
+// Rotation, scale (when some frame is not (1, 1, 1)) and yfov at the frame rate (LINEAR), the
+// node's rest values and its camera.
+Status write_frame_channels(const RailExport& rx, int node_index, json* node, ExportDoc* out) {
+  FrameKeys f;
+  if (Status s = sample_frames(rx, &f); !s) return s;
+  const int frame_input = out->buffer.add(f.times, "SCALAR", f.times.size(), true);
+  const int rotation_output = out->buffer.add(f.rotations, "VEC4", f.rotations.size() / 4, false);
+  out->add_channel(frame_input, rotation_output, "LINEAR", node_target(node_index, "rotation"));
+  if (f.scaled) {
+    const int output = out->buffer.add(f.scales, "VEC3", f.scales.size() / 3, false);
+    out->add_channel(frame_input, output, "LINEAR", node_target(node_index, "scale"));
+  }
+  // Rest values: the first frame (what a viewer shows without playing the animation).
+  (*node)["translation"] = {f32(f.first_position.x), f32(f.first_position.y), f32(f.first_position.z)};
+  (*node)["rotation"] = {f32(f.first_rotation.x), f32(f.first_rotation.y), f32(f.first_rotation.z), f32(f.first_rotation.w)};
+  if (rx.rail.has_camera()) return write_camera(rx, f, frame_input, node, out);
+  return Status();
+}
+
+// Rail r: its node, named after the rail, with every channel.
+Status export_rail(const RailSet& set, std::size_t r, const GltfExportOptions& options, ExportDoc* out) {
+  const RailExport rx(set, r, options);
+  const int node_index = static_cast<int>(out->doc["nodes"].size());
+  json node = {{"name", rx.rail.name().empty() ? "rail " + std::to_string(r) : rx.rail.name()}};
+  if (Status s = write_translation(rx, node_index, out); !s) return s;
+  if (Status s = write_frame_channels(rx, node_index, &node, out); !s) return s;
+  out->doc["nodes"].push_back(node);
+  return Status();
+}
+
+// Scene, cameras, the animation and the buffer (embedded as base64 for .gltf).
+void finish_document(const GltfExportOptions& options, ExportDoc* out) {
+  json& doc = out->doc;
+  json scene_nodes = json::array();
+  for (std::size_t i = 0; i < doc["nodes"].size(); ++i) scene_nodes.push_back(i);
+  doc["scenes"] = json::array({{{"nodes", scene_nodes}}});
+  doc["scene"] = 0;
+  if (!out->cameras.empty()) doc["cameras"] = out->cameras;
+  doc["animations"] =
+      json::array({{{"name", options.animation_name}, {"samplers", out->samplers}, {"channels", out->channels}}});
+  if (out->uses_pointer) doc["extensionsUsed"] = json::array({"KHR_animation_pointer"});
+  const std::string& bin = out->buffer.bytes();
+  json buf = {{"byteLength", bin.size()}};
+  if (!options.binary) buf["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  doc["buffers"] = json::array({buf});
+}
+
+// .gltf text (2-space indent, a final newline) or a GLB with the buffer as its BIN chunk.
+Result<std::string> encode(const ExportDoc& out, bool binary) {
+  std::string text = out.doc.dump(binary ? -1 : 2);
+  if (!binary) return text + "\n";
+  const std::string& bin = out.buffer.bytes();
+  if (gltf_glb::glb_size(text.size(), bin.size(), true) > std::numeric_limits<std::uint32_t>::max())
+    return Status(ErrorCode::kLimitExceeded, "", "GLB larger than 4 GiB");
+  return gltf_glb::make_glb(text, bin, true);
+}
+
 Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& options) {
   if (set.rails().empty()) return Status(ErrorCode::kOutOfRange, "rails", "nothing to export (no rails)");
   if (!(options.fps > 0.0) || !std::isfinite(options.fps))
     return Status(ErrorCode::kOutOfRange, "fps", "must be a positive finite number");
   if (Status s = check_gltf_axes(options.up_axis, options.unit_scale); !s) return s;
-  // Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,
-  // velocities) alike, since the map is linear.
-  const auto vec_to_gltf = [&](const glm::dvec3& v) {
-    Transform t;
-    t.position = v;
-    return app_to_gltf(t, options.up_axis, options.unit_scale).position;
-  };
-  json doc = json::object();
-  doc["asset"] = {{"version", "2.0"}, {"generator", "pathrail"}};
-  doc["bufferViews"] = json::array();
-  doc["accessors"] = json::array();
-  doc["nodes"] = json::array();
-  BufferWriter buffer(&doc);
-  json samplers = json::array(), channels = json::array(), cameras = json::array();
-  bool uses_pointer = false;
-
-  for (std::size_t r = 0; r < set.rails().size(); ++r) {
-    const BakedRail& rail = set.rails()[r];
-    const BakedPath& path = rail.path();
-    const std::string where = "/rails/" + std::to_string(r);
-    const double start = rail.start_time(), end = rail.start_time() + rail.duration();
-    const bool clamp = rail.wrap() == WrapMode::kClamp;
-    // Samples the rail for a key at motion time t: at t rounded to float32, the time the key is
-    // written with, so a player reading the key gets the rail's value at that very time (near a
-    // cusp the orientation turns so fast that half a float ulp of time moved it by 0.01 rad: found
-    // by fuzz_export_roundtrip); kept inside the motion. The very end of a looping rail is taken
-    // just before it wraps round (its motion's last value, as on a clamped rail).
-    const auto sample = [&](double t) {
-      double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
-      at = std::min(std::max(at, start), end);
-      if (!clamp && at >= end && rail.duration() > 0.0) at = std::nextafter(end, -INFINITY);
-      return set.sample(r, at);
-    };
-    const int node_index = static_cast<int>(doc["nodes"].size());
-    json node = {{"name", rail.name().empty() ? "rail " + std::to_string(r) : rail.name()}};
-
-    // --- translation
-    std::vector<double> key_times;
-    std::vector<float> values;
-    const char* interpolation = "CUBICSPLINE";
-    if (rail.timing_mode() == TimingMode::kKeys) {
-      const std::vector<double>& knots = path.knots();
-      const std::vector<BezierSegment>& seg = path.segments();
-      const std::size_t n = seg.size();
-      for (double k : knots) key_times.push_back(start + (k - knots.front()));
-      if (path.kind() == PathKind::kStep) {
-        interpolation = "STEP";
-        for (std::size_t k = 0; k < key_times.size(); ++k)
-          if (Status s = push_vec(vec_to_gltf(k < n ? seg[k].p[0] : path.end_point()), where, &values); !s) return s;
-      } else {
-        for (std::size_t k = 0; k <= n; ++k) {
-          const glm::dvec3 in = k == 0 ? glm::dvec3(0.0) : 3.0 * (seg[k - 1].p[3] - seg[k - 1].p[2]) / (knots[k] - knots[k - 1]);
-          const glm::dvec3 out = k == n ? glm::dvec3(0.0) : 3.0 * (seg[k].p[1] - seg[k].p[0]) / (knots[k + 1] - knots[k]);
-          const glm::dvec3 value = k < n ? seg[k].p[0] : seg[n - 1].p[3];
-          for (const glm::dvec3& v : {in, value, out})
-            if (Status s = push_vec(vec_to_gltf(v), where, &values); !s) return s;
-        }
-      }
-    } else {
-      key_times = frame_times(rail, options.fps);
-      for (double t : key_times) {
-        const RailSample s = sample(t);
-        for (const glm::dvec3& v : {s.velocity, s.transform.position, s.velocity})
-          if (Status st = push_vec(vec_to_gltf(v), where, &values); !st) return st;
-      }
-    }
-    // CUBICSPLINE needs two keys (found by fuzz_export_roundtrip: a zero-duration rail has one
-    // frame): one key is written as LINEAR with its value only.
-    if (key_times.size() == 1 && values.size() == 9 && std::string(interpolation) == "CUBICSPLINE") {
-      values = {values[3], values[4], values[5]};
-      interpolation = "LINEAR";
-    }
-    std::vector<float> times32;
-    if (Status s = times_to_f32(key_times, where + "/translation", &times32); !s) return s;
-    {
-      const int input = buffer.add(times32, "SCALAR", times32.size(), true);
-      const int output = buffer.add(values, "VEC3", values.size() / 3, false);
-      samplers.push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
-      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node_index}, {"path", "translation"}}}});
-    }
-
-    // --- rotation, scale and yfov at the frame rate (LINEAR)
-    const std::vector<double> frames = frame_times(rail, options.fps);
-    std::vector<float> f_times, rotations, scales, yfovs;
-    if (Status s = times_to_f32(frames, where + "/rotation", &f_times); !s) return s;
-    bool scaled = false, yfov_changes = false;
-    glm::dquat previous(1.0, 0.0, 0.0, 0.0);
-    double first_yfov = 0.0;
-    glm::dvec3 first_position(0.0);
-    glm::dquat first_rotation(1.0, 0.0, 0.0, 0.0);
-    RailSample first;
-    for (std::size_t j = 0; j < frames.size(); ++j) {
-      const RailSample s = sample(frames[j]);
-      Transform app = s.transform;
-      app.rotation = glm::normalize(app.rotation);
-      const Transform g = app_to_gltf(app, options.up_axis, options.unit_scale);
-      glm::dquat q = g.rotation;
-      if (j > 0 && glm::dot(q, previous) < 0.0) q = -q;  // one hemisphere: no long-way slerps
-      previous = q;
-      for (double c : {q.x, q.y, q.z, q.w}) {
-        float f = 0.0f;
-        if (Status st = to_f32(c, where + "/rotation", &f); !st) return st;
-        rotations.push_back(f);
-      }
-      if (Status st = push_vec(g.scale, where + "/scale", &scales); !st) return st;
-      if (g.scale != glm::dvec3(1.0)) scaled = true;
-      float fy = 0.0f;
-      if (Status st = to_f32(s.yfov, where + "/camera/yfov", &fy); !st) return st;
-      yfovs.push_back(fy);
-      if (j == 0) {
-        first = s;
-        first_yfov = s.yfov;
-        first_position = g.position;
-        first_rotation = q;
-      } else if (s.yfov != first_yfov) {
-        yfov_changes = true;
-      }
-    }
-    const int frame_input = buffer.add(f_times, "SCALAR", f_times.size(), true);
-    {
-      const int output = buffer.add(rotations, "VEC4", rotations.size() / 4, false);
-      samplers.push_back({{"input", frame_input}, {"output", output}, {"interpolation", "LINEAR"}});
-      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node_index}, {"path", "rotation"}}}});
-    }
-    if (scaled) {
-      const int output = buffer.add(scales, "VEC3", scales.size() / 3, false);
-      samplers.push_back({{"input", frame_input}, {"output", output}, {"interpolation", "LINEAR"}});
-      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node_index}, {"path", "scale"}}}});
-    }
-    // Rest values: the first frame (what a viewer shows without playing the animation).
-    node["translation"] = {static_cast<double>(static_cast<float>(first_position.x)),
-                           static_cast<double>(static_cast<float>(first_position.y)),
-                           static_cast<double>(static_cast<float>(first_position.z))};
-    node["rotation"] = {static_cast<double>(static_cast<float>(first_rotation.x)), static_cast<double>(static_cast<float>(first_rotation.y)),
-                        static_cast<double>(static_cast<float>(first_rotation.z)), static_cast<double>(static_cast<float>(first_rotation.w))};
-    if (rail.has_camera()) {
-      const std::size_t camera_index = cameras.size();
-      float zn = 0.0f, zf = 0.0f;
-      if (Status st = to_f32(first.znear / options.unit_scale, where + "/camera/znear", &zn); !st) return st;
-      if (Status st = to_f32(first.zfar / options.unit_scale, where + "/camera/zfar", &zf); !st) return st;
-      if (!(zn > 0.0f) || !(zf > zn)) return Status(ErrorCode::kOutOfRange, where + "/camera", "znear/zfar do not fit float32 as 0 < znear < zfar");
-      cameras.push_back({{"name", node["name"]},
-                         {"type", "perspective"},
-                         {"perspective",
-                          {{"yfov", static_cast<double>(yfovs.front())}, {"znear", static_cast<double>(zn)}, {"zfar", static_cast<double>(zf)}}}});
-      node["camera"] = camera_index;
-      if (yfov_changes) {
-        const int output = buffer.add(yfovs, "SCALAR", yfovs.size(), false);
-        samplers.push_back({{"input", frame_input}, {"output", output}, {"interpolation", "LINEAR"}});
-        channels.push_back({{"sampler", samplers.size() - 1},
-                            {"target",
-                             {{"path", "pointer"},
-                              {"extensions",
-                               {{"KHR_animation_pointer", {{"pointer", "/cameras/" + std::to_string(camera_index) + "/perspective/yfov"}}}}}}}});
-        uses_pointer = true;
-      }
-    }
-    doc["nodes"].push_back(node);
-  }
-
-  json scene_nodes = json::array();
-  for (std::size_t i = 0; i < doc["nodes"].size(); ++i) scene_nodes.push_back(i);
-  doc["scenes"] = json::array({{{"nodes", scene_nodes}}});
-  doc["scene"] = 0;
-  if (!cameras.empty()) doc["cameras"] = cameras;
-  doc["animations"] = json::array({{{"name", options.animation_name}, {"samplers", samplers}, {"channels", channels}}});
-  if (uses_pointer) doc["extensionsUsed"] = json::array({"KHR_animation_pointer"});
-  const std::string& bin = buffer.bytes();
-  json buf = {{"byteLength", bin.size()}};
-  if (!options.binary) buf["uri"] = "data:application/octet-stream;base64," + base64(bin);
-  doc["buffers"] = json::array({buf});
-
-  std::string text = doc.dump(options.binary ? -1 : 2);
-  if (!options.binary) return text + "\n";
-  while (text.size() % 4) text.push_back(' ');
-  std::string padded = bin;
-  while (padded.size() % 4) padded.push_back('\0');
-  const std::uint64_t total = 12 + 8 + text.size() + 8 + padded.size();
-  if (total > std::numeric_limits<std::uint32_t>::max()) return Status(ErrorCode::kLimitExceeded, "", "GLB larger than 4 GiB");
-  std::string out;
-  out.reserve(static_cast<std::size_t>(total));
-  put_u32(&out, 0x46546C67);
-  put_u32(&out, 2);
-  put_u32(&out, static_cast<std::uint32_t>(total));
-  put_u32(&out, static_cast<std::uint32_t>(text.size()));
-  put_u32(&out, 0x4E4F534A);
-  out += text;
-  put_u32(&out, static_cast<std::uint32_t>(padded.size()));
-  put_u32(&out, 0x004E4942);
-  out += padded;
-  return out;
+  ExportDoc out;
+  for (std::size_t r = 0; r < set.rails().size(); ++r)
+    if (Status s = export_rail(set, r, options, &out); !s) return s;
+  finish_document(options, &out);
+  return encode(out, options.binary);
 }
 
 }  // namespace
