@@ -56,6 +56,8 @@ probe(runtime prefix "REQUIRED,COMPONENTS,runtime" ok "PROBE pathrail_FOUND=1 ru
       ${_no_importer_packages})
 probe(tools prefix "REQUIRED,COMPONENTS,tools" ok "PROBE pathrail_FOUND=1 runtime= tools=TRUE import= json= gltf= targets: runtime tools;"
       ${_no_importer_packages})
+probe(old_policies prefix "REQUIRED,COMPONENTS,tools" ok "PROBE pathrail_FOUND=1 runtime= tools=TRUE import= json= gltf= targets: runtime tools;"
+      ${_no_importer_packages} -DPROBE_OLD_POLICIES=ON)
 # Unknown and not-installed components: not found, with a message; REQUIRED stops the configure.
 probe(unknown prefix "COMPONENTS,runtime,nope" ok "PROBE pathrail_FOUND=0.*Unknown component 'nope'")
 probe(unknown_required prefix "REQUIRED,COMPONENTS,nope" fail "Unknown component 'nope'")

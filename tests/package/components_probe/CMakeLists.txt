@@ -5,6 +5,9 @@ cmake_minimum_required(VERSION 3.25)
 # CXX, not NONE: without a language CMake knows no library architecture, and Debian keeps
 # TinyGLTF's config under /usr/lib/<arch>/cmake.
 project(pathrail_components_probe LANGUAGES CXX)
+if(PROBE_OLD_POLICIES)
+  cmake_policy(VERSION 3.1)  # a consumer with an old cmake_minimum_required (no IN_LIST)
+endif()
 string(REPLACE "," ";" _args "${PROBE_ARGS}")
 find_package(pathrail CONFIG ${_args})
 if(PROBE_ARGS2)
