@@ -93,3 +93,19 @@ add_test(NAME package.runtime_no_exceptions_no_rtti
                  -DGENERATOR=${CMAKE_GENERATOR} -DCOMPILER=${_noexcept_compiler}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_noexcept_build.cmake)
 set_tests_properties(package.runtime_no_exceptions_no_rtti PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Every library (runtime, tools, importers) builds with g++ at -O3 (Release) with -Werror: g++'s
+# optimizer finds warnings (-Warray-bounds, -Wstringop-*) that -O0 and clang do not. About a minute
+# on 2 cores.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PATHRAIL_GXX ${CMAKE_CXX_COMPILER})
+else()
+  find_program(PATHRAIL_GXX NAMES g++-12 g++)
+endif()
+if(PATHRAIL_GXX)
+  add_test(NAME package.libraries_gcc_O3_werror
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${_work}/gcc_O3_werror
+                   -DGENERATOR=${CMAKE_GENERATOR} -DCOMPILER=${PATHRAIL_GXX} -DNO_EXCEPTIONS=OFF
+                   -DJSON=${PATHRAIL_BUILD_JSON} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_noexcept_build.cmake)
+  set_tests_properties(package.libraries_gcc_O3_werror PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
