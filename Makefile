@@ -21,7 +21,10 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# Only what the demo needs: the pathrail tool and the libraries it links (`make build` or `make test`
+# builds the rest: the test suites, the other samples).
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target pathrail
 	$(BUILD)/samples/pathrail/pathrail demo --out $(BUILD)/demo
 
 test: build
