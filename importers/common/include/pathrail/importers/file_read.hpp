@@ -13,7 +13,7 @@
 namespace pathrail::importers {
 
 /// Why read_regular_file failed. Each importer words it in its own messages (json_read_file.cpp,
-/// gltf_load.cpp) and locates it with file_status().
+/// gltf_sandbox.cpp) and locates it at the file with file_status().
 struct FileReadError {
   enum class Kind {
     kNone,         ///< The file was read.
