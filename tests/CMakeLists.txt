@@ -38,3 +38,5 @@ if(TARGET pathrail_gltf)
 endif()
 # Replay of the fuzz targets' regression inputs and seed corpora (tests/regress).
 add_subdirectory(regress)
+# The include directions of docs/architecture.md.
+add_subdirectory(architecture)
