@@ -5,10 +5,16 @@ find_package(benchmark CONFIG REQUIRED)
 # the AVX-512 that -march=native picks on this machine. Override with -DPATHRAIL_BENCH_ARCH=...
 set(PATHRAIL_BENCH_ARCH "-mavx2;-mfma" CACHE STRING "Target flags of the benchmark kernels")
 
-# Shared fixtures, peers and the accuracy reference, with the library's own flags (determinism: no
-# contraction), so library-versus-peer timings compare like with like.
-add_library(pathrail_bench_support STATIC fixtures.cpp peers.cpp reference.cpp)
-target_link_libraries(pathrail_bench_support PUBLIC pathrail::runtime)
+# The fixtures shared with the tests (tests/fixtures: splitmix64, the walk and cube point sets and
+# their Catmull-Rom paths, the Gauss-Kronrod accuracy reference), added here when the tests are off.
+if(NOT TARGET pathrail_fixtures)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures ${PROJECT_BINARY_DIR}/tests/fixtures)
+endif()
+
+# The peers, with the library's own flags (determinism: no contraction), so library-versus-peer
+# timings compare like with like; the fixtures are built the same way.
+add_library(pathrail_bench_support STATIC peers.cpp)
+target_link_libraries(pathrail_bench_support PUBLIC pathrail::runtime pathrail_fixtures)
 pathrail_set_warnings(pathrail_bench_support)
 pathrail_set_determinism(pathrail_bench_support)
 
@@ -50,8 +56,10 @@ if(PATHRAIL_CALLGRIND_INCLUDE)
   target_compile_options(pathrail_runtime_avx2 PRIVATE -O3 ${PATHRAIL_BENCH_ARCH})
   pathrail_set_determinism(pathrail_runtime_avx2)
 
-  add_executable(pathrail_callgrind callgrind_pathrail.cpp fixtures.cpp $<TARGET_OBJECTS:pathrail_bench_kernels_fast>)
-  target_include_directories(pathrail_callgrind PRIVATE ${PATHRAIL_CALLGRIND_INCLUDE})
+  # The shared fixtures as objects, linked against this copy of the runtime (not pathrail::runtime).
+  add_executable(pathrail_callgrind callgrind_pathrail.cpp $<TARGET_OBJECTS:pathrail_fixtures_objects>
+                                    $<TARGET_OBJECTS:pathrail_bench_kernels_fast>)
+  target_include_directories(pathrail_callgrind PRIVATE ${PATHRAIL_CALLGRIND_INCLUDE} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(pathrail_callgrind PRIVATE pathrail_runtime_avx2)
   target_compile_options(pathrail_callgrind PRIVATE -O3 ${PATHRAIL_BENCH_ARCH})
   pathrail_set_warnings(pathrail_callgrind)

@@ -5,9 +5,10 @@
 //     -ffp-contract=fast and with -ffp-contract=off (kernels.cpp, two objects), plus the library's
 //     BakedPath::position;
 //  2. uniform-speed samples (ArcLengthTable through BakedPath, with a cursor, random access and the
-//     exact mode) vs a raw BakedPath::position, on all four fixtures;
+//     exact mode) vs a raw BakedPath::position, on all four fixtures (tests/fixtures/point_sets.cpp);
 //  3. the three.js (200 chords) and Unreal (10 steps per segment) tables on the same curves, with the
-//     spacing error of every method measured against adaptive Gauss-Kronrod (reference.cpp);
+//     spacing error of every method measured against adaptive Gauss-Kronrod
+//     (tests/fixtures/quadrature_oracle.cpp, shared with the tests);
 //  4. build time per segment and bytes per segment.
 //
 // With no arguments it runs `--benchmark_repetitions=9 --benchmark_enable_random_interleaving=true
@@ -28,15 +29,16 @@
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/spline.hpp>
 
-#include "fixtures.hpp"
+#include "fixtures/point_sets.hpp"
+#include "fixtures/quadrature_oracle.hpp"
 #include "kernels.hpp"
 #include "peers.hpp"
 #include "pathrail/path/batch_eval.hpp"
 #include "pathrail/path/path_builder.hpp"
-#include "reference.hpp"
 
 using namespace pathrail;
 using namespace pathrail_bench;
+using namespace pathrail_fixtures;
 
 namespace {
 

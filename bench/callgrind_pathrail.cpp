@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "fixtures.hpp"
+#include "fixtures/point_sets.hpp"
 #include "kernels.hpp"
 #include "pathrail/path/batch_eval.hpp"
 #include "pathrail/path/path_builder.hpp"
 
 using namespace pathrail;
 using namespace pathrail_bench;
+using namespace pathrail_fixtures;
 
 namespace {
 

@@ -1,10 +1,14 @@
 find_package(doctest CONFIG REQUIRED)
 include(doctest)
 
-# Shared main and helpers (CHECK_VEC3_NEAR, seeded random paths) for every suite.
-add_library(pathrail_test_support STATIC support/test_main.cpp support/random_paths.cpp)
+# Generators, random paths, point sets, the quadrature oracle and the frame hash, shared with bench/.
+add_subdirectory(fixtures)
+
+# Shared main and doctest helpers (CHECK_VEC3_NEAR, assert guard, the fixtures under pathrail_test::)
+# for every suite.
+add_library(pathrail_test_support STATIC support/test_main.cpp support/test_helpers.cpp)
 target_include_directories(pathrail_test_support PUBLIC support)
-target_link_libraries(pathrail_test_support PUBLIC pathrail::runtime pathrail::tools doctest::doctest)
+target_link_libraries(pathrail_test_support PUBLIC pathrail_fixtures pathrail::runtime pathrail::tools doctest::doctest)
 
 # pathrail_add_test(NAME sources... [LIBS libs...]): one doctest executable per area, every case its
 # own ctest test, run from the tests/ folder so data paths are stable.

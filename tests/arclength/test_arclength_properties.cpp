@@ -23,10 +23,10 @@ bool before(SegmentLocation a, SegmentLocation b) { return a.segment < b.segment
 // True arc length from a to b (a before b), by the test's Gauss-Kronrod oracle.
 double true_step(const BakedPath& path, SegmentLocation a, SegmentLocation b, double tol) {
   const auto& s = path.segments();
-  if (a.segment == b.segment) return pathrail_test::gk_length(s[a.segment], a.u, b.u, tol);
-  double d = pathrail_test::gk_length(s[a.segment], a.u, 1.0, tol);
-  for (std::size_t i = a.segment + 1; i < b.segment; ++i) d += pathrail_test::gk_length(s[i], 0.0, 1.0, tol);
-  return d + pathrail_test::gk_length(s[b.segment], 0.0, b.u, tol);
+  if (a.segment == b.segment) return pathrail_fixtures::gk_length(s[a.segment], a.u, b.u, tol);
+  double d = pathrail_fixtures::gk_length(s[a.segment], a.u, 1.0, tol);
+  for (std::size_t i = a.segment + 1; i < b.segment; ++i) d += pathrail_fixtures::gk_length(s[i], 0.0, 1.0, tol);
+  return d + pathrail_fixtures::gk_length(s[b.segment], 0.0, b.u, tol);
 }
 
 Stats measure(const BakedPath& path, int samples) {

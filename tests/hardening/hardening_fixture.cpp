@@ -190,15 +190,6 @@ double frame_fps(const BakedRail& rail) {
   return static_cast<double>(kFramesPerRail) / (2.2 * std::max(rail.duration(), 0.1) + 1.0);
 }
 
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
 std::vector<RailSample> reference_frames(const RailSet& set, std::size_t mode) {
   std::vector<RailSample> out(kFramesPerRail);
   const BakedRail& rail = set.rails()[mode];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fixtures/hash.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "test_helpers.hpp"
 
@@ -51,8 +52,8 @@ inline double frame_time(const pathrail::BakedRail& rail, std::size_t k) {
   return frame_start(rail) + static_cast<double>(k) / frame_fps(rail);
 }
 
-/// FNV-1a 64 over raw bytes (every bit of every double).
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ull);
+/// FNV-1a 64 over raw bytes (every bit of every double; tests/fixtures).
+using pathrail_fixtures::fnv1a;
 
 /// The reference frames of rail `mode` of a set: set.sample(mode, frame_time(k)), no cursor.
 std::vector<pathrail::RailSample> reference_frames(const pathrail::RailSet& set, std::size_t mode);

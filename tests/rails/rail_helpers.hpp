@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "fixtures/hash.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
@@ -261,14 +262,7 @@ inline bool sample_finite(const RailSample& s) {
          finite3(s.angular_velocity);
 }
 
-/// FNV-1a 64 over raw bytes.
-inline std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ull) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
+/// FNV-1a 64 over raw bytes (tests/fixtures).
+using pathrail_fixtures::fnv1a;
 
 }  // namespace rails_test

@@ -1,10 +1,9 @@
 // Helpers shared by the test suites: approximate comparisons with explicit tolerances, an assert
-// guard, and the property-test count scaled by PATHRAIL_PROPERTY_SCALE.
+// guard, the property-test count scaled by PATHRAIL_PROPERTY_SCALE, and the seeded generator of
+// tests/fixtures.
 #pragma once
 
 #include <cmath>
-#include <cstdint>
-#include <random>
 #include <string>
 
 #include <doctest/doctest.h>
@@ -12,21 +11,16 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "fixtures/random.hpp"
 #include "pathrail/core/assert.hpp"
 
 namespace pathrail_test {
 
-/// The deterministic generator every property test uses (same numbers on every platform).
-using Random = std::mt19937_64;
-
-/// Uniform double in [lo, hi) built from raw bits, so it is identical across standard libraries.
-inline double uniform(Random& rng, double lo, double hi) {
-  const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return lo + (hi - lo) * unit;
-}
-inline int uniform_int(Random& rng, int lo, int hi_inclusive) {
-  return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi_inclusive - lo + 1));
-}
+/// The seeded generator of every property test and its uniform doubles and integers (tests/fixtures,
+/// shared with the benchmarks): the same numbers on every platform.
+using pathrail_fixtures::Random;
+using pathrail_fixtures::uniform;
+using pathrail_fixtures::uniform_int;
 
 /// How many random cases a property test runs: `base` times PATHRAIL_PROPERTY_SCALE (default 1).
 int property_count(int base);
