@@ -3,7 +3,7 @@
 // spacing of constant-speed frames, monotonicity, round trips.
 #include <cmath>
 
-#include "arclength_helpers.hpp"
+#include "path_helpers.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;
@@ -58,7 +58,7 @@ Stats measure(const BakedPath& path, int samples) {
 void check_path(const RawPath& raw, double tolerance, int samples, double* worst_spacing) {
   BuildOptions options;
   options.arc_length.tolerance = tolerance;
-  const BakedPath path = bake_path(raw, options);
+  const BakedPath path = bake(raw, options);
   if (!(path.length() > 0.0)) return;
   const Stats st = measure(path, samples);
   const double achieved = path.arc_length_table().max_speed_error();

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include "arclength_helpers.hpp"
+#include "path_helpers.hpp"
 
 using namespace pathrail;
 
@@ -34,7 +34,7 @@ RawPath helix(double r, double c, int keys_per_turn, int turns) {
 
 TEST_SUITE("ArcLength") {
   TEST_CASE("a straight line: length, uniform distance and exact ends") {
-    const BakedPath path = bake_path(bezier({{0, 0, 0}, {0.5, 0, 0}, {3, 0, 0}, {4, 0, 0}}));  // uneven speed
+    const BakedPath path = bake(bezier({{0, 0, 0}, {0.5, 0, 0}, {3, 0, 0}, {4, 0, 0}}));  // uneven speed
     CHECK(path.length() == doctest::Approx(4.0).epsilon(1e-14));
     for (double d = 0.0; d <= 4.0; d += 0.125) {
       const glm::dvec3 p = path.position(path.locate_distance(d));
@@ -52,13 +52,13 @@ TEST_SUITE("ArcLength") {
   TEST_CASE("the Bezier quarter circle has its mpmath length") {
     // mpmath.quad at 30 digits: 1.57101669807385565130640175442.
     const double k = 4.0 * (std::sqrt(2.0) - 1.0) / 3.0;
-    const BakedPath path = bake_path(bezier({{1, 0, 0}, {1, k, 0}, {k, 1, 0}, {0, 1, 0}}));
+    const BakedPath path = bake(bezier({{1, 0, 0}, {1, k, 0}, {k, 1, 0}, {0, 1, 0}}));
     CHECK(std::fabs(path.length() - 1.57101669807385565) <= 1e-14);
   }
 
   TEST_CASE("a helix: length 2 pi turns sqrt(r^2 + c^2) up to the Hermite approximation") {
     const double r = 3.0, c = 0.5;
-    const BakedPath path = bake_path(helix(r, c, 32, 3));
+    const BakedPath path = bake(helix(r, c, 32, 3));
     const double exact = 2.0 * M_PI * 3 * std::sqrt(r * r + c * c);
     CHECK(path.length() == doctest::Approx(exact).epsilon(1e-5));
     // Uniform distance gives uniform angle: the point at distance d has angle d / sqrt(r^2 + c^2).
@@ -72,7 +72,7 @@ TEST_SUITE("ArcLength") {
     RawPath raw;
     raw.kind = PathKind::kCatmullRom;
     raw.points = {{0, 0, 0}, {3, 1, 0}, {4, 4, 1}, {1, 6, 2}, {-2, 5, 0}};
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     for (std::size_t i = 0; i < path.segment_count(); ++i) {
       const SegmentLocation at = path.locate_distance(path.cumulative_lengths()[i]);
       CHECK(at.segment == i);
@@ -92,7 +92,7 @@ TEST_SUITE("ArcLength") {
     raw.kind = PathKind::kCatmullRom;
     raw.closed = true;
     raw.points = {{0, 0, 0}, {3, 1, 0}, {4, 4, 1}, {1, 6, 2}};
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     const double L = path.length();
     for (double d = 0.0; d < L; d += L / 13.0)
       for (int lap : {-2, 1, 5}) CHECK_VEC3_NEAR(path.position(path.locate_distance(d + lap * L)), path.position(path.locate_distance(d)), 1e-9 * L);
@@ -104,7 +104,7 @@ TEST_SUITE("ArcLength") {
     raw.kind = PathKind::kCatmullRom;
     raw.alpha = 0.0;
     raw.points = {{0, 0, 0}, {3, 1, 0}, {3.1, 1.1, 0}, {4, 4, 1}, {1, 6, 2}, {9, 1, 1}};
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     DistanceCursor cursor;
     pathrail_test::Random rng(5);
     const double L = path.length();
@@ -123,7 +123,7 @@ TEST_SUITE("ArcLength") {
     raw.points = {{2, 2, 2}, {2, 2, 2}, {2, 2, 2}};
     for (bool closed : {false, true}) {
       raw.closed = closed;
-      const BakedPath path = bake_path(raw);
+      const BakedPath path = bake(raw);
       CHECK(path.length() == 0.0);
       for (double d : {-1.0, 0.0, 0.5, 1e9}) {
         const PathPoint p = path.evaluate_distance(d);
@@ -137,7 +137,7 @@ TEST_SUITE("ArcLength") {
     RawPath raw;
     raw.kind = PathKind::kLinear;
     raw.points = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 2, 0}};
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     CHECK(path.length() == doctest::Approx(3.0));
     CHECK_VEC3_NEAR(path.position(path.locate_distance(1.5)), glm::dvec3(1, 0.5, 0), 1e-9);
     CHECK_VEC3_NEAR(path.unit_tangent({1, 0.5}), glm::dvec3(0, 1, 0), 1e-15);
@@ -154,7 +154,7 @@ TEST_SUITE("ArcLength") {
       raw.points.push_back({2 * std::cos(a), 2 * std::sin(a), 0});
       raw.tangents.push_back(glm::dvec3(-std::sin(a), std::cos(a), 0) * (2.0 * 2.0 * M_PI / 8));
     }
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     for (double d = 0.0; d < path.length(); d += 0.37) {
       const PathPoint p = path.evaluate_distance(d);
       CHECK(glm::length(p.d1) == doctest::Approx(1.0).epsilon(1e-12));
@@ -172,7 +172,7 @@ TEST_SUITE("ArcLength") {
     RawPath raw;
     raw.kind = PathKind::kCatmullRom;
     raw.points = {{0, 0, 0}, {3, 1, 0}, {4, 4, 1}, {1, 6, 2}, {-2, 5, 0}};
-    const BakedPath path = bake_path(raw);
+    const BakedPath path = bake(raw);
     double worst_table = 0.0, worst_exact = 0.0;
     for (int k = 1; k < 400; ++k) {
       const double d = path.length() * k / 400.0;
@@ -192,7 +192,7 @@ TEST_SUITE("ArcLength") {
     BuildOptions loose, tight;
     loose.arc_length.tolerance = 1e-4;
     tight.arc_length.tolerance = 1e-9;
-    const BakedPath a = bake_path(raw, loose), b = bake_path(raw, tight);
+    const BakedPath a = bake(raw, loose), b = bake(raw, tight);
     CHECK(a.arc_length_table().subinterval_count() < b.arc_length_table().subinterval_count());
     CHECK(a.arc_length_table().max_speed_error() <= 0.5e-4);
     CHECK(b.arc_length_table().max_speed_error() <= 0.5e-9);

@@ -1,10 +1,12 @@
 // Continuity classification: the notes' worked examples and the promises of each kind.
 #include <cmath>
 
-#include "path_helpers.hpp"
+#include "path_builders.hpp"
 #include "pathrail/tools/continuity.hpp"
 
 using namespace pathrail;
+using pathrail_test::bake;
+using pathrail_test::make_path;
 
 namespace {
 BezierSegment segment(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dvec3 d) {

@@ -1,4 +1,5 @@
-// Shared builders and brute-force oracles for the tracking tests.
+// Shared builders and brute-force oracles for the motion tests (nearest point, tracker, auto-dolly,
+// speed profiles).
 #pragma once
 
 #include <cmath>
@@ -7,7 +8,7 @@
 #include "pathrail/path/path_builder.hpp"
 #include "test_helpers.hpp"
 
-namespace tracking_test {
+namespace motion_test {
 
 using namespace pathrail;
 
@@ -72,4 +73,4 @@ inline double brute_force_distance2(const BakedPath& path, const glm::dvec3& x, 
 
 inline bool finite3(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-}  // namespace tracking_test
+}  // namespace motion_test

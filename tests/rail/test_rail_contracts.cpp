@@ -2,7 +2,7 @@
 // bit-identical to one thread, golden hashes per orientation mode (same output on every run), and
 // NaN / infinite times handled as documented with no NaN in the output.
 //
-// This file replaces the global operator new and delete of the test_rails executable with counting
+// This file replaces the global operator new and delete of the test_rail executable with counting
 // versions (every other test in it is unaffected: they only count).
 #include <atomic>
 #include <cstdio>
@@ -202,7 +202,7 @@ TEST_SUITE("RailContracts") {
   TEST_CASE("golden hash per orientation mode: the same output on every run") {
     // FNV-1a 64 of the raw bytes of 1000 RailSamples per rail (make_fixture, frame_time). A change
     // in any sampled bit changes them. To regenerate after an intended change, run
-    //   PATHRAIL_PRINT_GOLDEN=1 ./tests/rails/test_rails -tc="golden hash*"
+    //   PATHRAIL_PRINT_GOLDEN=1 ./tests/rail/test_rail -tc="golden hash*"
     // and paste the printed values here (x86-64 Linux, g++, -ffp-contract=off).
     struct Golden {
       const char* rail;

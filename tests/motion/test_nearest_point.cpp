@@ -6,10 +6,10 @@
 
 #include "pathrail/motion/nearest_point.hpp"
 #include "random_paths.hpp"
-#include "tracking_helpers.hpp"
+#include "motion_helpers.hpp"
 
 using namespace pathrail;
-using namespace tracking_test;
+using namespace motion_test;
 using pathrail_test::Random;
 using pathrail_test::uniform;
 using pathrail_test::uniform_int;

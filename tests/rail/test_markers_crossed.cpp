@@ -5,8 +5,9 @@
 #include <tuple>
 #include <vector>
 
+#include "path_builders.hpp"
 #include "pathrail/rail/markers.hpp"
-#include "tracking_helpers.hpp"
+#include "test_helpers.hpp"
 
 using namespace pathrail;
 using pathrail_test::Random;
@@ -219,8 +220,8 @@ TEST_CASE("build_markers rejects bad distances") {
   CHECK(build_markers(10.0, false, {{"x", -1.0}}).status().code() == ErrorCode::kOutOfRange);
   CHECK(build_markers(10.0, false, {{"x", 0.0}, {"y", NAN}}).status().location() == "markers/1");
   CHECK(build_markers(0.0, true, {{"x", 0.0}}).status().code() == ErrorCode::kUnsupported);
-  const tracking_test::BakedPath path =
-      tracking_test::build(tracking_test::make_path(PathKind::kLinear, {{0, 0, 0}, {3, 0, 0}, {3, 4, 0}}, false));
+  const BakedPath path =
+      pathrail_test::bake(pathrail_test::make_path(PathKind::kLinear, {{0, 0, 0}, {3, 0, 0}, {3, 4, 0}}, false));
   const Marker m = marker_at_key(path, 1, "corner");
   CHECK(m.distance == doctest::Approx(3.0));
   CHECK(build_markers(path, {m}).ok());

@@ -17,6 +17,8 @@
 #include "fixtures/hash.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/path/path_builder.hpp"
+#include "path_builders.hpp"
+#include "rotation_oracle.hpp"
 #include "test_helpers.hpp"
 
 namespace rails_test {
@@ -39,16 +41,10 @@ inline glm::dvec3 rodrigues(const glm::dvec3& v, const glm::dvec3& k, double ang
   return v * c + cross3(k, v) * s + k * (dot3(k, v) * (1.0 - c));
 }
 
-/// The rotation matrix of a unit quaternion (w, x, y, z), written out (columns).
-inline glm::dmat3 quat_matrix(const glm::dquat& q) {
-  const double w = q.w, x = q.x, y = q.y, z = q.z;
-  glm::dmat3 m;
-  m[0] = {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
-  m[1] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
-  m[2] = {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
-  return m;
-}
-inline glm::dvec3 rotate(const glm::dquat& q, const glm::dvec3& v) { return quat_matrix(q) * v; }
+/// The rotation matrix of a unit quaternion, written out, and the rotation of a vector by it
+/// (tests/support/rotation_oracle.hpp, shared with the transform tests).
+using pathrail_test::quat_matrix;
+using pathrail_test::rotate;
 
 /// The rotation vector (axis times angle) of the rotation matrix m.
 inline glm::dvec3 rotation_vector(const glm::dmat3& m) {
@@ -81,12 +77,8 @@ inline double quat_angle(const glm::dquat& a, const glm::dquat& b) {
   return len3(rotation_vector(quat_matrix(b) * glm::transpose(quat_matrix(a))));
 }
 
-inline BakedPath bake(const RawPath& raw) {
-  Result<BakedPath> built = build_path(raw);
-  INFO(built.status().to_string());
-  REQUIRE(built.ok());
-  return std::move(built).value();
-}
+/// Builds and REQUIREs success (tests/support/path_builders.hpp).
+using pathrail_test::bake;
 
 inline BakedRail make_rail(const RawRail& rail, const RawPath& path) {
   Result<BakedRail> built = build_rail(rail, path);

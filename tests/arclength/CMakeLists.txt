@@ -1,1 +1,0 @@
-pathrail_add_test(test_arclength test_arclength.cpp test_arclength_properties.cpp)

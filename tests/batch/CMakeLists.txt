@@ -1,1 +1,0 @@
-pathrail_add_test(test_batch test_batch.cpp)
