@@ -4,5 +4,5 @@
 find_package(Threads REQUIRED)
 pathrail_add_test(test_rail test_rail_orientation.cpp test_rail_channels.cpp test_rail_contracts.cpp
                   test_rail_profile_timing.cpp test_rail_follow_timing.cpp test_rail_markers.cpp
-                  test_markers_crossed.cpp
+                  test_markers_crossed.cpp test_rail_frames_shared.cpp
                   LIBS Threads::Threads)
