@@ -28,7 +28,7 @@
 // at the minimum length next to a cusp). Intervals touching a cusp inside a segment (p' = 0: v_lim = 0,
 // the rail stops) are left out of it. What it assumes: a curvature maximum narrower than the
 // initial grid spacing that leaves no trace on the grid is not seen. Measured by dense sampling of
-// v(t)^2 kappa(s(t)) on 120 random paths (tests/tracking/test_speed_profile_curvature.cpp): at most
+// v(t)^2 kappa(s(t)) on 120 random paths (tests/motion/test_speed_profile_curvature.cpp): at most
 // 1.0025 a_lat at the default tolerance 0.01.
 //
 // The profile is acceleration-limited, not jerk-limited: the acceleration jumps between intervals

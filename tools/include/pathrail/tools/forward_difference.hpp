@@ -12,7 +12,7 @@
 // in K, not cubically, because the increments shrink with the step. The bound also covers the
 // rounding of direct evaluation and of the final p0 + offset (8 * 2^-53 * M, plus 2^-24 * M for
 // float output, M the largest control-point coordinate). Measured on a unit-size segment
-// (tests/drawing, README): double drifts 8e-14 at 10^3 steps and 2e-11 at 10^6; float 3e-5 at 10^3
+// (tests/tools, docs/drawing.md): double drifts 8e-14 at 10^3 steps and 2e-11 at 10^6; float 3e-5 at 10^3
 // and 4e-2 at 10^6; float re-anchored every 64 steps stays below 2e-6 at any length. Float work is done relative to the
 // segment's first point, and the result is rounded to float once, at the end, so precision holds
 // far from the world origin.
