@@ -28,11 +28,14 @@ function(probe name prefix args expect regex)
                           -DCMAKE_PREFIX_PATH=${WORK}/${prefix} "-DPROBE_ARGS=${args}" ${ARGN}
                   RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(all "${out}\n${err}")
+  # CMake wraps a package's message by the line's length, which depends on the install path:
+  # match against the output with every run of white space made one space.
+  string(REGEX REPLACE "[ \t\r\n]+" " " flat "${all}")
   if(expect STREQUAL "ok" AND NOT result EQUAL 0)
     set(problem "configure failed")
   elseif(expect STREQUAL "fail" AND result EQUAL 0)
     set(problem "configure succeeded, expected a failure")
-  elseif(NOT all MATCHES "${regex}")
+  elseif(NOT flat MATCHES "${regex}")
     set(problem "output does not match '${regex}'")
   endif()
   math(EXPR n "${_count} + 1")
