@@ -34,6 +34,11 @@ BakedRail::BakedRail(BakedRail&&) noexcept = default;
 BakedRail& BakedRail::operator=(BakedRail&&) noexcept = default;
 BakedRail::~BakedRail() = default;
 
+const std::shared_ptr<const BakedPath>& BakedRail::empty_path() noexcept {
+  static const std::shared_ptr<const BakedPath> kEmpty = std::make_shared<const BakedPath>();
+  return kEmpty;
+}
+
 const FollowTrack& BakedRail::follow_track() const noexcept {
   return timing_curves_ ? timing_curves_->follow : kNoFollowTrack;
 }
@@ -77,7 +82,7 @@ double BakedRail::travel(double time) const noexcept {
   if (std::isnan(time)) return time;
   if (timing_mode_ == TimingMode::kFollow) return follow_travel(time);
   const double T = duration_;
-  const double L = path_.length();
+  const double L = path().length();
   auto distance_at = [&](double tau) {
     // speed * (L / speed) can round below L; the motion's end is the path's end, so that a marker
     // there fires.
@@ -112,7 +117,7 @@ double BakedRail::follow_travel(double time) const noexcept {
   if (!std::isfinite(t)) return t;
   double lap = 0.0, r = 0.0;
   split_period(t, T, &lap, &r);
-  const double L = path_.length();
+  const double L = path().length();
   if (wrap_ == WrapMode::kLoop) {
     const double net = timing_curves_->follow.distance(start_ + T) - timing_curves_->follow.distance(start_);
     const double period = L > 0.0 ? L * std::round(net / L) : 0.0;
@@ -147,17 +152,17 @@ BakedRail::Motion BakedRail::motion(double time) const noexcept {
 BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
   const double tau = m.tau;
   Placement p;
-  const double L = path_.length();
+  const double L = path().length();
   double rate = 0.0;
   switch (timing_mode_) {
     case TimingMode::kKeys: {
-      p.at = path_.locate_time(path_.start_time() + tau);
+      p.at = path().locate_time(path().start_time() + tau);
       // A closed path locates its end time at its start; the distance there is L (the end), as
       // the other timings give.
-      p.distance = path_.closed() && duration_ > 0.0 && tau >= duration_ ? L : path_.distance_of(p.at);
+      p.distance = path().closed() && duration_ > 0.0 && tau >= duration_ ? L : path().distance_of(p.at);
       p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
-      p.position = path_.position(p.at);
-      p.tangent = path_.unit_tangent(p.at);
+      p.position = path().position(p.at);
+      p.tangent = path().unit_tangent(p.at);
       return p;
     }
     case TimingMode::kSpeed:
@@ -186,10 +191,10 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
       rate = timing_curves_->follow.speed(start_ + tau);
       break;
   }
-  p.at = cursor ? path_.locate_distance(p.distance, &cursor->distance) : path_.locate_distance(p.distance);
+  p.at = cursor ? path().locate_distance(p.distance, &cursor->distance) : path().locate_distance(p.distance);
   p.speed = m.moving ? rate * m.direction : 0.0;
-  p.position = path_.position(p.at);
-  p.tangent = path_.unit_tangent(p.at);
+  p.position = path().position(p.at);
+  p.tangent = path().unit_tangent(p.at);
   return p;
 }
 
@@ -199,7 +204,7 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) 
   const glm::dvec3& position = p.position;
   const glm::dvec3& tangent = p.tangent;
   const bool has_tangent = tangent != glm::dvec3(0.0);
-  auto rmf_normal = [&] { return rmf_.normal_at(p.at, p.distance, position, tangent); };
+  auto rmf_normal = [&] { return frames_.normal_at(p.at, p.distance, position, tangent); };
   switch (orientation_.mode) {
     case OrientationMode::kRmf:
       if (has_tangent) q = frame_rotation(tangent, rmf_normal(), axis);
@@ -224,7 +229,7 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) 
     case OrientationMode::kKeys: {
       const std::size_t i = p.at.segment;
       if (rotations_.empty()) break;
-      if (rotations_.size() == 1 || path_.segment_count() == 0) {
+      if (rotations_.size() == 1 || path().segment_count() == 0) {
         q = rotations_[0];
         break;
       }
@@ -313,7 +318,7 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   s.znear = camera_.znear;
   s.zfar = camera_.zfar;
   if (timing_mode_ == TimingMode::kKeys) {
-    if (m.moving) s.velocity = path_.evaluate_time(path_.start_time() + m.tau).d1 * m.direction;
+    if (m.moving) s.velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
   } else {
     s.velocity = p.tangent * p.speed;
   }

@@ -173,6 +173,10 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
   return normal;
 }
 
+std::shared_ptr<const RotationMinimizingFrames> make_frame_table(const BakedPath& path) {
+  return std::make_shared<const RotationMinimizingFrames>(path, kFrameTableUp);
+}
+
 RailFrames::RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, const BakedPath& path,
                        const glm::dvec3& up)
     : table_(std::move(table)) {

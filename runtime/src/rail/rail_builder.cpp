@@ -36,24 +36,28 @@ ProfileLimits profile_limits(const RailTiming& timing) {
 
 class RailBuilderAccess {
  public:
-  // `follow_target`: the rail a `follow` timing follows, already built (null for other timings).
-  static Result<BakedRail> build(const RawRail& raw, const RawPath& raw_path, const BuildOptions& options,
+  // `path`: the rail's baked path (shared, not null). `frames`: the path's frame table, or null to
+  // bake one when the rail uses frames. `follow_target`: the rail a `follow` timing follows, already
+  // built (null for other timings).
+  static Result<BakedRail> build(const RawRail& raw, std::shared_ptr<const BakedPath> path,
+                                 std::shared_ptr<const RotationMinimizingFrames> frames,
                                  const BakedRail* follow_target = nullptr) {
     Status s = raw.validate();
     if (!s) return s;
-    Result<BakedPath> built = build_path(raw_path, options);
-    if (!built) return built.status();
+    if (!(s = validate_rail_against_path(raw, *path))) return s;
     BakedRail rail;
-    rail.path_ = std::move(built).value();
-    if (!(s = validate_rail_against_path(raw, rail.path_))) return s;
-    const BakedPath& path = rail.path_;
+    rail.path_ = std::move(path);
     rail.name_ = raw.name;
     rail.timing_mode_ = raw.timing.mode;
     rail.wrap_ = raw.wrap;
     rail.orientation_ = raw.orientation;
     if (!(s = bake_timing(raw.timing, follow_target, &rail))) return s;
-    rail.rmf_ = RotationMinimizingFrames(path, raw.orientation.up);
-    if (raw.orientation.mode == OrientationMode::kKeys) bake_rotation_keys(raw.orientation, path.closed(), &rail);
+    if (uses_frames(raw.orientation.mode)) {
+      if (!frames) frames = make_frame_table(*rail.path_);
+      rail.frames_ = RailFrames(std::move(frames), *rail.path_, raw.orientation.up);
+    } else {
+      bake_rotation_keys(raw.orientation, rail.path_->closed(), &rail);
+    }
     bake_channels(raw, &rail);
     if (Status m = bake_markers(raw, &rail); !m.ok()) return m;
     return rail;
@@ -61,12 +65,17 @@ class RailBuilderAccess {
 
   static void set_target(BakedRail* rail, int index) { rail->target_rail_ = index; }
   static void set_follow_rail(BakedRail* rail, int index) { rail->follow_rail_ = index; }
-  static std::vector<BakedRail>& rails_of(RailSet* set) { return set->rails_; }
+  static void fill(RailSet* set, std::vector<BakedRail> rails, std::vector<std::size_t> file_indices,
+                   std::vector<std::shared_ptr<const BakedPath>> paths) {
+    set->rails_ = std::move(rails);
+    set->file_indices_ = std::move(file_indices);
+    set->paths_ = std::move(paths);
+  }
 
  private:
-  // Start, duration and what maps time to distance, by the timing mode, over rail->path_.
+  // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
   static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail) {
-    const BakedPath& path = rail->path_;
+    const BakedPath& path = *rail->path_;
     switch (timing.mode) {
       case TimingMode::kKeys:
         rail->start_ = path.start_time() + timing.start;
@@ -96,7 +105,7 @@ class RailBuilderAccess {
 
   static Status bake_profile_timing(const RailTiming& timing, BakedRail* rail) {
     // The profile needs the baked path (its length; its curvature for a lateral limit).
-    Result<RailProfile> profile = make_rail_profile(profile_limits(timing), rail->path_);
+    Result<RailProfile> profile = make_rail_profile(profile_limits(timing), *rail->path_);
     if (!profile) return profile.status().with_location_prefix("timing/");
     auto curves = std::make_unique<detail::TimingCurves>();
     curves->profile = std::move(profile).value();
@@ -119,7 +128,7 @@ class RailBuilderAccess {
     if (timing.has_window) dolly.tracker.window = timing.window;
     const BakedRail* target = follow_target;
     Result<FollowTrack> track = bake_follow_track(
-        rail->path_, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
+        *rail->path_, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
         timing.rate, dolly);
     if (!track) return follow_bake_error(track.status());
     auto curves = std::make_unique<detail::TimingCurves>();
@@ -132,7 +141,7 @@ class RailBuilderAccess {
 
   // Roll, scale and the camera; key distances wrap with the period L on a closed path.
   static void bake_channels(const RawRail& raw, BakedRail* rail) {
-    const double period = rail->path_.closed() ? rail->path_.length() : 0.0;
+    const double period = rail->path_->closed() ? rail->path_->length() : 0.0;
     if (!raw.roll.empty()) {
       rail->roll_ = KeyCurve<double>(raw.roll, period);
       rail->has_roll_ = true;
@@ -163,7 +172,7 @@ class RailBuilderAccess {
   // its end and start are one instant); ping-pong runs over [0, L] and back (open semantics, so a
   // marker at L fires at the far turn); clamp follows the path.
   static Status bake_markers(const RawRail& raw, BakedRail* rail) {
-    const BakedPath& path = rail->path_;
+    const BakedPath& path = *rail->path_;
     const double length = path.length();
     std::vector<Marker> list;
     list.reserve(raw.markers.size());
@@ -210,50 +219,151 @@ class RailBuilderAccess {
 };
 
 Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const BuildOptions& options) {
-  return RailBuilderAccess::build(rail, path, options);
+  Status s = rail.validate();  // the rail's own errors first, as before the path is baked
+  if (!s) return s;
+  Result<BakedPath> built = build_path(path, options);
+  if (!built) return built.status();
+  return RailBuilderAccess::build(rail, std::make_shared<const BakedPath>(std::move(built).value()), nullptr);
 }
 
-Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
-                               const BuildOptions& options) {
-  RailSet set;
+Result<BakedRail> build_rail(const RawRail& rail, std::shared_ptr<const BakedPath> path,
+                             std::shared_ptr<const RotationMinimizingFrames> frames) {
+  if (!path) return Status(ErrorCode::kMissingField, "path", "no baked path given");
+  return RailBuilderAccess::build(rail, std::move(path), std::move(frames));
+}
+
+namespace {
+
+// Index of the first rail named `name`, or -1.
+int find_rail(const std::vector<RawRail>& rails, const std::string& name) {
+  for (std::size_t j = 0; j < rails.size(); ++j)
+    if (rails[j].name == name) return static_cast<int>(j);
+  return -1;
+}
+
+// Marks the rails `wanted` and, transitively, the rails they follow and look at (a missing one is
+// reported later, where the full build reports it).
+std::vector<bool> needed_rails(const std::vector<RawRail>& rails, const std::vector<std::size_t>& wanted) {
+  std::vector<bool> needed(rails.size(), false);
+  std::vector<std::size_t> todo;
+  for (const std::size_t i : wanted)
+    if (i < rails.size() && !needed[i]) needed[i] = true, todo.push_back(i);
+  while (!todo.empty()) {
+    const RawRail& rail = rails[todo.back()];
+    todo.pop_back();
+    for (const std::string* name : {&rail.timing.target_rail, &rail.orientation.target_rail}) {
+      const bool used = name == &rail.timing.target_rail ? rail.timing.mode == TimingMode::kFollow
+                                                         : rail.orientation.mode == OrientationMode::kLookAt;
+      const int j = used && !name->empty() ? find_rail(rails, *name) : -1;
+      if (j >= 0 && !needed[static_cast<std::size_t>(j)]) {
+        needed[static_cast<std::size_t>(j)] = true;
+        todo.push_back(static_cast<std::size_t>(j));
+      }
+    }
+  }
+  return needed;
+}
+
+// The baked paths (each built once, on first use) and their frame tables (baked when a rail uses
+// them) that the rails of one set share.
+class PathCache {
+ public:
+  PathCache(const std::vector<RawPath>& paths, const BuildOptions& options)
+      : paths_(paths), options_(options), baked_(paths.size()), frames_(paths.size()) {}
+
+  // The rail's path: /rails/I/path when none has its name, /paths/J/... when it does not build.
+  Status get(const RawRail& rail, const std::string& prefix, std::size_t* index) {
+    std::size_t j = paths_.size();
+    for (std::size_t k = 0; k < paths_.size(); ++k)
+      if (paths_[k].name == rail.path) j = k;  // the last of a repeated name, as always
+    if (j == paths_.size()) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rail.path + "'");
+    if (!baked_[j]) {
+      const std::string path_prefix = "/paths/" + std::to_string(j) + "/";
+      if (Status s = paths_[j].validate(); !s) return s.with_location_prefix(path_prefix);
+      // The rail's own errors come before a bake error of its path.
+      if (Status s = rail.validate(); !s) return s.with_location_prefix(prefix);
+      Result<BakedPath> built = build_path(paths_[j], options_);
+      if (!built) return built.status().with_location_prefix(prefix);
+      baked_[j] = std::make_shared<const BakedPath>(std::move(built).value());
+    }
+    *index = j;
+    return Status();
+  }
+  const std::shared_ptr<const BakedPath>& path(std::size_t j) const { return baked_[j]; }
+  std::shared_ptr<const RotationMinimizingFrames>& frames(std::size_t j) { return frames_[j]; }
+  std::vector<std::shared_ptr<const BakedPath>> built_paths() const {
+    std::vector<std::shared_ptr<const BakedPath>> out;
+    for (const auto& p : baked_)
+      if (p) out.push_back(p);
+    return out;
+  }
+
+ private:
+  const std::vector<RawPath>& paths_;
+  const BuildOptions& options_;
+  std::vector<std::shared_ptr<const BakedPath>> baked_;
+  std::vector<std::shared_ptr<const RotationMinimizingFrames>> frames_;
+};
+
+Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                               const std::vector<bool>& needed, const BuildOptions& options) {
   // Follow rails after the rails they follow; built into file order.
   std::vector<std::size_t> order;
   if (Status s = order_follow_rails(rails, &order); !s.ok()) return s;
-  std::vector<BakedRail> built(rails.size());
-  for (const std::size_t i : order) {
-    const std::string prefix = "/rails/" + std::to_string(i) + "/";
-    const RawPath* path = nullptr;
-    std::size_t path_index = 0;
-    for (std::size_t j = 0; j < paths.size(); ++j)
-      if (paths[j].name == rails[i].path) {
-        path = &paths[j];
-        path_index = j;
-      }
-    if (!path) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rails[i].path + "'");
-    Status path_status = path->validate();
-    if (!path_status) return path_status.with_location_prefix("/paths/" + std::to_string(path_index) + "/");
-    int follow = -1;
-    if (rails[i].timing.mode == TimingMode::kFollow) {
-      for (std::size_t j = 0; j < rails.size() && follow < 0; ++j)
-        if (rails[j].name == rails[i].timing.target_rail) follow = static_cast<int>(j);
+  // Set index of each needed rail (file order).
+  std::vector<int> slot(rails.size(), -1);
+  std::vector<std::size_t> file_indices;
+  for (std::size_t i = 0; i < rails.size(); ++i)
+    if (needed[i]) {
+      slot[i] = static_cast<int>(file_indices.size());
+      file_indices.push_back(i);
     }
-    Result<BakedRail> rail = RailBuilderAccess::build(rails[i], *path, options,
-                                                      follow >= 0 ? &built[static_cast<std::size_t>(follow)] : nullptr);
+  PathCache cache(paths, options);
+  std::vector<BakedRail> built(file_indices.size());
+  for (const std::size_t i : order) {
+    if (!needed[i]) continue;
+    const std::string prefix = "/rails/" + std::to_string(i) + "/";
+    std::size_t j = 0;
+    if (Status s = cache.get(rails[i], prefix, &j); !s) return s;
+    const int follow = rails[i].timing.mode == TimingMode::kFollow ? find_rail(rails, rails[i].timing.target_rail) : -1;
+    const BakedRail* follow_rail = follow >= 0 ? &built[static_cast<std::size_t>(slot[static_cast<std::size_t>(follow)])] : nullptr;
+    Result<BakedRail> rail = RailBuilderAccess::build(rails[i], cache.path(j), cache.frames(j), follow_rail);
     if (!rail) return rail.status().with_location_prefix(prefix);
-    built[i] = std::move(rail).value();
-    RailBuilderAccess::set_follow_rail(&built[i], follow);
+    if (!cache.frames(j)) cache.frames(j) = rail->frames().table();  // the next rails on the path share it
+    BakedRail& slot_rail = built[static_cast<std::size_t>(slot[i])];
+    slot_rail = std::move(rail).value();
+    RailBuilderAccess::set_follow_rail(&slot_rail, follow >= 0 ? slot[static_cast<std::size_t>(follow)] : -1);
   }
-  RailBuilderAccess::rails_of(&set) = std::move(built);
-  for (std::size_t i = 0; i < rails.size(); ++i) {
-    const std::string& target = rails[i].orientation.target_rail;
-    if (rails[i].orientation.mode != OrientationMode::kLookAt || target.empty()) continue;
-    const int index = set.find(target);
-    if (index < 0 || static_cast<std::size_t>(index) == i)
-      return Status(ErrorCode::kUnresolvedName, "/rails/" + std::to_string(i) + "/orientation/target_rail",
+  for (std::size_t k = 0; k < file_indices.size(); ++k) {
+    const RawRail& raw = rails[file_indices[k]];
+    const std::string& target = raw.orientation.target_rail;
+    if (raw.orientation.mode != OrientationMode::kLookAt || target.empty()) continue;
+    const int index = find_rail(rails, target);
+    if (index < 0 || static_cast<std::size_t>(index) == file_indices[k])
+      return Status(ErrorCode::kUnresolvedName, "/rails/" + std::to_string(file_indices[k]) + "/orientation/target_rail",
                     "no other rail named '" + target + "'");
-    RailBuilderAccess::set_target(&RailBuilderAccess::rails_of(&set)[i], index);
+    RailBuilderAccess::set_target(&built[k], slot[static_cast<std::size_t>(index)]);
   }
+  RailSet set;
+  RailBuilderAccess::fill(&set, std::move(built), std::move(file_indices), cache.built_paths());
   return set;
+}
+
+}  // namespace
+
+Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                               const BuildOptions& options) {
+  return build_selected(paths, rails, std::vector<bool>(rails.size(), true), options);
+}
+
+Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                               const std::vector<std::size_t>& wanted, const BuildOptions& options) {
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    if (wanted[k] >= rails.size())
+      return Status(ErrorCode::kOutOfRange, "rails/" + std::to_string(k),
+                    "rail index " + std::to_string(wanted[k]) + " is out of range (" + std::to_string(rails.size()) +
+                        " rails)");
+  return build_selected(paths, rails, needed_rails(rails, wanted), options);
 }
 
 }  // namespace pathrail

@@ -1,7 +1,9 @@
 // BakedRail: a path plus how something moves along it (the rail file's rails), baked for sampling:
 // time -> wrapped time -> distance -> (segment, u) -> position, rotation, scale and camera values,
 // every channel through the same chain so they agree frame by frame. Immutable and move-only;
-// sampling is const, allocation-free, noexcept and thread-safe.
+// sampling is const, allocation-free, noexcept and thread-safe. The baked path and its
+// rotation-minimizing frame table are shared (immutable, held by shared_ptr) by every rail built on
+// them: a rail itself holds only its timing, keys and a constant roll of the shared frames.
 #pragma once
 
 #include <cstddef>
@@ -50,7 +52,12 @@ class BakedRail {
   ~BakedRail();
 
   const std::string& name() const noexcept { return name_; }
-  const BakedPath& path() const noexcept { return path_; }
+  const BakedPath& path() const noexcept { return path_ ? *path_ : *empty_path(); }
+  /// The shared baked path (other rails built on it hold the same pointer).
+  const std::shared_ptr<const BakedPath>& shared_path() const noexcept { return path_; }
+  /// The rail's rotation-minimizing frames: the path's shared frame table and the rail's seed
+  /// angle about the tangent. Empty (no table) for `keys` orientation, which does not use them.
+  const RailFrames& frames() const noexcept { return frames_; }
   bool has_camera() const noexcept { return has_camera_; }
   WrapMode wrap() const noexcept { return wrap_; }
   TimingMode timing_mode() const noexcept { return timing_mode_; }
@@ -126,8 +133,10 @@ class BakedRail {
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
   RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
 
+  static const std::shared_ptr<const BakedPath>& empty_path() noexcept;
+
   std::string name_;
-  BakedPath path_;
+  std::shared_ptr<const BakedPath> path_ = empty_path();
   TimingMode timing_mode_ = TimingMode::kKeys;
   WrapMode wrap_ = WrapMode::kClamp;
   double start_ = 0.0;     // motion start time
@@ -143,7 +152,7 @@ class BakedRail {
   int follow_rail_ = -1;     // kFollow timing: index of the followed rail in the set
   RailOrientation orientation_;
   int target_rail_ = -1;
-  RotationMinimizingFrames rmf_;
+  RailFrames frames_;
   std::vector<glm::dquat> rotations_;  // keys mode: normalized, one hemisphere
   std::vector<glm::dquat> squad_inner_;  // keys mode, cubic: Shoemake's inner quadrangle points
   KeyCurve<double> roll_;

@@ -69,6 +69,13 @@ class RotationMinimizingFrames {
 /// The up hint every shared frame table is seeded with (world +Y, the rail file's default `up`).
 inline constexpr glm::dvec3 kFrameTableUp{0.0, 1.0, 0.0};
 
+/// The frame table the rails of `path` share: RotationMinimizingFrames(path, kFrameTableUp).
+std::shared_ptr<const RotationMinimizingFrames> make_frame_table(const BakedPath& path);
+
+/// Whether rails of this orientation mode read rotation-minimizing frames (rmf; tangent and
+/// look-at where their up is parallel to the direction); `keys` does not.
+constexpr bool uses_frames(OrientationMode mode) noexcept { return mode != OrientationMode::kKeys; }
+
 /// One rail's rotation-minimizing frames on a frame table shared by every rail of its path. The
 /// transport is the same for every rail on a path, and it commutes with a rotation about the
 /// tangent, so a rail seeded by another `up` has the table's normals turned about the tangent by
