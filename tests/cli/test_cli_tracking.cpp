@@ -86,8 +86,13 @@ Status read_error(const std::string& markers_json) {
   const std::string text = std::string(R"({"pathrail": 1, "paths": [{"name": "line", "kind": "linear",
     "points": [[0, 0, 0], [3, 0, 0], [3, 4, 0]]}], "rails": [{"name": "r", "path": "line", "markers": )") +
                            markers_json + "}]}";
+  // What needs the path's length (a distance beyond L) is refused when the rails are built.
   Result<RailFile> file = read_rail_json(text);
-  REQUIRE_FALSE(file.ok());
+  if (file.ok()) {
+    const Result<RailSet> built = build_rail_set(file->paths, file->rails);
+    REQUIRE_FALSE(built.ok());
+    return built.status();
+  }
   return file.status();
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;
@@ -201,6 +202,18 @@ Failure expect_error(const std::string& text, ErrorCode code, const std::string&
   CHECK(s.location() == location);
   CHECK_FALSE(s.message().empty());
   CHECK(report.warnings.empty());  // all-or-nothing: nothing is reported on failure
+  return Failure{s};
+}
+
+Failure expect_build_error(const std::string& text, ErrorCode code, const std::string& location) {
+  const RailFile file = expect_ok(text);
+  const Result<RailSet> built = build_rail_set(file.paths, file.rails);
+  REQUIRE_FALSE(built.ok());
+  const Status s = built.status();
+  INFO("status: ", s.to_string(), " (", error_code_name(s.code()), ")");
+  CHECK(error_code_name(s.code()) == std::string(error_code_name(code)));
+  CHECK(s.location() == location);
+  CHECK_FALSE(s.message().empty());
   return Failure{s};
 }
 

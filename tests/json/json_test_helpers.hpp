@@ -29,6 +29,9 @@ struct Failure {
 /// Reads `text`, REQUIREs failure, and CHECKs the code and the exact location.
 Failure expect_error(const std::string& text, pathrail::ErrorCode code, const std::string& location,
                               const pathrail::JsonReadOptions& options = {});
+/// Reads `text` (REQUIREs success: the reader bakes no path), builds its rails and REQUIREs that to
+/// fail with the code and the exact location: the rules that need a path's length.
+Failure expect_build_error(const std::string& text, pathrail::ErrorCode code, const std::string& location);
 /// Reads `text` and REQUIREs success.
 pathrail::RailFile expect_ok(const std::string& text, pathrail::ImportReport* report = nullptr,
                              const pathrail::JsonReadOptions& options = {});

@@ -26,10 +26,10 @@ TEST_SUITE("JsonCatalogue") {
     CHECK(s.message().find("4294967297") != std::string::npos);  // not wrapped to 1 by a 32-bit cast
   }
 
-  TEST_CASE("json catalogue: a path too large to bake is kOutOfRange at its segment once a rail uses it") {
+  TEST_CASE("json catalogue: a path too large to bake is kOutOfRange at its segment when a rail on it is built") {
     const std::string huge = R"({"name": "a", "kind": "linear", "points": [[0,0,0],[1e200,0,0],[1e200,1e200,0]]})";
     CHECK(expect_ok(document(huge)).paths.size() == 1);  // read as data, bit for bit
-    const Failure s = expect_error(document(huge, R"({"name": "r", "path": "a"})"), ErrorCode::kOutOfRange, "/paths/0/points/0");
+    const Failure s = expect_build_error(document(huge, R"({"name": "r", "path": "a"})"), ErrorCode::kOutOfRange, "/paths/0/points/0");
     CHECK(s.message().find("overflows a double") != std::string::npos);
   }
 

@@ -218,7 +218,7 @@ TEST_SUITE("JsonErrors") {
                  ErrorCode::kNotIncreasing, "/rails/0/timing/keys/2/1");
     expect_error(rail_on_line(R"("timing": {"mode": "distance-keys", "keys": [[0, 0], [0, 5]]})"), ErrorCode::kNotIncreasing,
                  "/rails/0/timing/keys/1/0");
-    expect_error(rail_on_line(R"("timing": {"mode": "distance-keys", "keys": [[0, 0], [1, 5], [2, 10.5]]})"),
+    expect_build_error(rail_on_line(R"("timing": {"mode": "distance-keys", "keys": [[0, 0], [1, 5], [2, 10.5]]})"),
                  ErrorCode::kOutOfRange, "/rails/0/timing/keys/2/1");
     expect_error(rail_on_line(R"("timing": {"mode": "distance-keys", "keys": [[0, -1], [1, 5]]})"), ErrorCode::kOutOfRange,
                  "/rails/0/timing/keys/0/1");
@@ -233,7 +233,7 @@ TEST_SUITE("JsonErrors") {
   TEST_CASE("json: roll: unsorted, beyond L (with a tiny tolerance), negative") {
     expect_error(rail_on_line(R"("roll": [[0, 0], [5, 1], [5, 2]])"), ErrorCode::kNotIncreasing, "/rails/0/roll/2/0");
     expect_error(rail_on_line(R"("roll": [[0, 0], [6, 1], [5, 2]])"), ErrorCode::kNotIncreasing, "/rails/0/roll/2/0");
-    expect_error(rail_on_line(R"("roll": [[0, 0], [5, 1], [10.001, 2]])"), ErrorCode::kOutOfRange, "/rails/0/roll/2/0");
+    expect_build_error(rail_on_line(R"("roll": [[0, 0], [5, 1], [10.001, 2]])"), ErrorCode::kOutOfRange, "/rails/0/roll/2/0");
     expect_error(rail_on_line(R"("roll": [[-0.5, 0]])"), ErrorCode::kOutOfRange, "/rails/0/roll/0/0");
     expect_error(rail_on_line(R"("roll": [[0, 0], [1]])"), ErrorCode::kWrongType, "/rails/0/roll/1");
     // The line is 10 long: 10 + 5e-9 is within 1e-9 L.
@@ -241,10 +241,10 @@ TEST_SUITE("JsonErrors") {
   }
 
   TEST_CASE("json: scale and yfov keys are checked like roll") {
-    expect_error(rail_on_line(R"("scale": [[0, [1, 1, 1]], [11, [1, 1, 1]]])"), ErrorCode::kOutOfRange, "/rails/0/scale/1/0");
+    expect_build_error(rail_on_line(R"("scale": [[0, [1, 1, 1]], [11, [1, 1, 1]]])"), ErrorCode::kOutOfRange, "/rails/0/scale/1/0");
     expect_error(rail_on_line(R"("scale": [[0, 1]])"), ErrorCode::kWrongType, "/rails/0/scale/0/1");
     expect_error(rail_on_line(R"("scale": [[0, [1, 1, 1], 2]])"), ErrorCode::kWrongType, "/rails/0/scale/0");
-    expect_error(rail_on_line(R"("camera": {"yfov_keys": [[0, 0.5], [12, 0.7]]})"), ErrorCode::kOutOfRange,
+    expect_build_error(rail_on_line(R"("camera": {"yfov_keys": [[0, 0.5], [12, 0.7]]})"), ErrorCode::kOutOfRange,
                  "/rails/0/camera/yfov_keys/1/0");
     expect_error(rail_on_line(R"("camera": {"yfov_keys": [[0, 0.5], [1, 4]]})"), ErrorCode::kOutOfRange,
                  "/rails/0/camera/yfov_keys/1/1");

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "json_test_helpers.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 using namespace pathrail;
 using namespace pathrail_test;
@@ -66,9 +67,7 @@ TEST_SUITE("JsonLimits") {
                  ErrorCode::kLimitExceeded, "/rails/0/roll", options);
   }
 
-  TEST_CASE("json: the arc-length table limit (JsonReadOptions::build) binds the reader's baking: at and over") {
-    // The reader bakes each path a rail uses, to check the rail against it; it used to do so with
-    // the default BuildOptions whatever the caller would build with.
+  TEST_CASE("json: the reader bakes no path; the arc-length table limit binds the build, located at the path") {
     const std::string path =
         R"({"name": "p", "kind": "catmull-rom", "points": [[0, 0, 0], [1, 2, 0], [3, 1, 1], [4, 4, 2], [6, 0, 1]]})";
     const std::string text = document(path, R"({"name": "r", "path": "p"})");
@@ -77,14 +76,15 @@ TEST_SUITE("JsonLimits") {
     REQUIRE(baked.ok());
     const std::size_t entries = baked->arc_length_table().subinterval_count();
     REQUIRE(entries > 4);
-    JsonReadOptions options;
-    options.build.arc_length.max_table_entries = entries;
-    expect_ok(text, nullptr, options);
-    options.build.arc_length.max_table_entries = entries - 1;
-    const Failure f = expect_error(text, ErrorCode::kLimitExceeded, "/paths/0", options);
-    CHECK(f.message().find("max_table_entries") != std::string::npos);
-    // A path no rail uses is not baked by the reader, so the limit does not reach it.
-    expect_ok(document(path), nullptr, options);
+    BuildOptions options;
+    options.arc_length.max_table_entries = entries;
+    CHECK(build_rail_set(file.paths, file.rails, options).ok());
+    options.arc_length.max_table_entries = entries - 1;
+    const Result<RailSet> refused = build_rail_set(file.paths, file.rails, options);
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.status().code() == ErrorCode::kLimitExceeded);
+    CHECK(refused.status().location() == "/paths/0");
+    CHECK(refused.status().message().find("max_table_entries") != std::string::npos);
   }
 
   TEST_CASE("json: path and rail count at and over the limit") {

@@ -1,6 +1,8 @@
 // pathrail::json: the rail file format, version 1 (docs/rail-file.md), read and
-// written with nlohmann-json. Reading validates everything (each path with RawPath::validate, each
-// rail with RawRail::validate and against its path); errors carry the JSON pointer, e.g.
+// written with nlohmann-json. Reading validates everything but what needs a path baked (each path
+// with RawPath::validate, each rail with RawRail::validate and validate_rail_against_raw_path; the
+// distances within a path's length are checked when the rails are built, build_rail_set, with the
+// same locations); no path is baked while reading. Errors carry the JSON pointer, e.g.
 // "/paths/2/points/7: expected 3 numbers, got 2", and follow the importers' error-location
 // convention (pathrail/import.hpp, docs/importers.md). No exception escapes. This header also
 // gives ImportReport and write_file_atomic (from pathrail/import.hpp).
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "pathrail/import.hpp"
-#include "pathrail/path/path_builder.hpp"
 #include "pathrail/path/raw_path.hpp"
 #include "pathrail/rail/raw_rail.hpp"
 #include "pathrail/core/status.hpp"
@@ -41,11 +42,6 @@ struct JsonReadOptions {
   std::size_t max_string_bytes = 65536;    ///< Bytes of any one string or object key.
   /// When true, an unknown field is an error (kUnsupported, "unknown field") instead of a warning.
   bool strict = false;
-  /// How the reader bakes each path a rail uses, to check the rail against it (keys within the
-  /// length, rotations per knot): pass the options the file's rails will be built with, so that
-  /// arc_length.max_table_entries bounds the reader's memory as it does the build's, and a path
-  /// the build would accept is not refused here (nor the reverse).
-  BuildOptions build;
 };
 
 /// Parses rail-file text. Locations are JSON pointers ("/rails/0/timing/speed"); syntax errors have

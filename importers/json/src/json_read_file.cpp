@@ -1,4 +1,4 @@
-// Rail-file reader, part 3: the top level of the document, the rails checked against their baked
+// Rail-file reader, part 3: the top level of the document, the rails checked against their raw
 // paths, and the entry points read_rail_json / read_rail_file (json.hpp). The SAX pre-pass (depth,
 // duplicate keys, string sizes, syntax) and the file reader are the importers' shared ones; no
 // exception escapes: nlohmann's are caught at the boundary.
@@ -16,7 +16,6 @@
 #include "json_reader.hpp"
 #include "pathrail/importers/file_read.hpp"
 #include "pathrail/importers/sax_prepass.hpp"
-#include "pathrail/path/path_builder.hpp"
 #include "pathrail/rail/rail_check.hpp"
 
 namespace pathrail {
@@ -108,10 +107,10 @@ Status Reader::read_rails(const Json& rails, RailFile* out, NameIndex* index) {
   return Status();
 }
 
-// References, then each rail against its baked path (each path built once, with the caller's
-// BuildOptions).
+// References, then each rail against its raw path's shape (kind, closed, knot count): no path is
+// baked here. The rules that need a path's length are checked when the rails are built
+// (build_rail_set), at the same /rails/I/... locations.
 Status Reader::check_rails(const RailFile& file, const NameIndex& path_index, const NameIndex& rail_index) {
-  std::vector<std::optional<BakedPath>> baked(file.paths.size());
   for (std::size_t i = 0; i < file.rails.size(); ++i) {
     const RawRail& rail = file.rails[i];
     const std::string pointer = child("/rails", i);
@@ -123,13 +122,7 @@ Status Reader::check_rails(const RailFile& file, const NameIndex& path_index, co
     if (rail.orientation.mode == OrientationMode::kLookAt && !target.empty() && rail_index.find(target) == rail_index.end()) {
       return Status(ErrorCode::kUnresolvedName, pointer + "/orientation/target_rail", "no rail named \"" + target + "\"");
     }
-    const std::size_t p = found->second;
-    if (!baked[p]) {
-      Result<BakedPath> built = build_path(file.paths[p], options_.build);
-      if (!built.ok()) return nest(built.status(), child("/paths", p));
-      baked[p].emplace(std::move(built).value());
-    }
-    if (Status s = validate_rail_against_path(rail, *baked[p]); !s.ok()) return nest(s, pointer);
+    if (Status s = validate_rail_against_raw_path(rail, file.paths[found->second]); !s.ok()) return nest(s, pointer);
   }
   return Status();
 }

@@ -283,7 +283,10 @@ class PathCache {
       // The rail's own errors come before a bake error of its path.
       if (Status s = rail.validate(); !s) return s.with_location_prefix(prefix);
       Result<BakedPath> built = build_path(paths_[j], options_);
-      if (!built) return built.status().with_location_prefix(prefix);
+      if (!built) {  // located at the path, as the reader locates its errors ("/paths/J" for the table limit)
+        const Status& e = built.status();
+        return Status(e.code(), e.location().empty() ? "/paths/" + std::to_string(j) : path_prefix + e.location(), e.message());
+      }
       baked_[j] = std::make_shared<const BakedPath>(std::move(built).value());
     }
     *index = j;

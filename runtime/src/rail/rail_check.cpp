@@ -51,43 +51,30 @@ double max_component_difference(const glm::dquat& a, const glm::dquat& b, double
                    std::fmax(std::fabs(a.z - sign * b.z), std::fabs(a.w - sign * b.w)));
 }
 
-}  // namespace
-
-Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
-  const double length = path.length();
-
-  if (path.kind() == PathKind::kStep && rail.timing.mode != TimingMode::kKeys) {
+// The rules that need only the path's shape: its kind, whether it is closed, how many knots it has.
+Status validate_rail_against_shape(const RawRail& rail, PathKind kind, bool closed, std::size_t knots) {
+  if (kind == PathKind::kStep && rail.timing.mode != TimingMode::kKeys) {
     return Status(ErrorCode::kUnsupported, "timing/mode",
                   std::string("a step path takes only `keys` timing, not `") + timing_mode_name(rail.timing.mode) +
                       "`");
   }
 
-  if (rail.timing.mode == TimingMode::kFollow && path.closed() && rail.wrap == WrapMode::kPingPong) {
+  if (rail.timing.mode == TimingMode::kFollow && closed && rail.wrap == WrapMode::kPingPong) {
     // Ping-pong retraces a phase in [0, L]; a dolly on a loop may go round it any number of times.
     return Status(ErrorCode::kUnsupported, "wrap",
                   "a follow rail on a closed path cannot ping-pong (use loop or clamp)");
   }
 
-  if (rail.timing.mode == TimingMode::kDistanceKeys) {
-    const auto& keys = rail.timing.distance_keys;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (!within_length(keys[i].second, length)) {
-        return distance_out_of_range("timing/keys/" + std::to_string(i) + "/1", keys[i].second, length);
-      }
-    }
-  }
-
   if (rail.orientation.mode == OrientationMode::kKeys) {
     const auto& rotations = rail.orientation.rotations;
-    const std::size_t knots = path.knots().size();
     if (rotations.size() != knots) {
       return Status(ErrorCode::kBadCount, "orientation/rotations",
                     "expected " + std::to_string(knots) + " rotations (one per knot" +
-                        (path.closed() ? std::string(", the last repeating the first") : std::string()) + "), got " +
+                        (closed ? std::string(", the last repeating the first") : std::string()) + "), got " +
                         std::to_string(rotations.size()));
     }
     // A closed path is back at point 0 at its last knot: the pose there must be the first one.
-    if (path.closed() && knots >= 2) {
+    if (closed && knots >= 2) {
       const glm::dquat first = normalized(rotations.front());
       const glm::dquat last = normalized(rotations.back());
       const double diff = std::fmin(max_component_difference(first, last, 1.0),
@@ -100,31 +87,58 @@ Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
     }
   }
 
+  // Markers (extension) at a knot: a knot that exists.
+  for (std::size_t i = 0; i < rail.markers.size(); ++i) {
+    const RailMarker& m = rail.markers[i];
+    if (m.key && *m.key + 1 > knots) {
+      return Status(ErrorCode::kOutOfRange, "markers/" + std::to_string(i) + "/key",
+                    "knot " + std::to_string(*m.key) + " does not exist (the path's knots are 0 .. " +
+                        std::to_string(knots - 1) + ")");
+    }
+  }
+  return Status();
+}
+
+// The rules that need the path's length L.
+Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) {
+  const double length = path.length();
+
+  if (rail.timing.mode == TimingMode::kDistanceKeys) {
+    const auto& keys = rail.timing.distance_keys;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!within_length(keys[i].second, length)) {
+        return distance_out_of_range("timing/keys/" + std::to_string(i) + "/1", keys[i].second, length);
+      }
+    }
+  }
+
   if (Status s = check_key_distances(rail.roll, "roll", length); !s.ok()) return s;
   if (Status s = check_key_distances(rail.scale, "scale", length); !s.ok()) return s;
   if (rail.has_camera) {
     if (Status s = check_key_distances(rail.camera.yfov_keys, "camera/yfov_keys", length); !s.ok()) return s;
   }
-  // Markers (extension): at a knot that exists, or at a distance within [0, L]; none where the
-  // motion repeats with period 0 (a closed path, or a loop rail, of zero length).
+  // Markers (extension): at a distance within [0, L]; none where the motion repeats with period 0
+  // (a closed path, or a loop rail, of zero length).
   for (std::size_t i = 0; i < rail.markers.size(); ++i) {
     const RailMarker& m = rail.markers[i];
     const std::string where = "markers/" + std::to_string(i);
     if ((path.closed() || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
       return Status(ErrorCode::kUnsupported, where, "markers on a closed path or loop rail of zero length");
     }
-    if (m.key) {
-      const std::size_t last = path.cumulative_lengths().size() - 1;
-      if (*m.key > last) {
-        return Status(ErrorCode::kOutOfRange, where + "/key",
-                      "knot " + std::to_string(*m.key) + " does not exist (the path's knots are 0 .. " +
-                          std::to_string(last) + ")");
-      }
-    } else if (!within_length(m.distance, length)) {
-      return distance_out_of_range(where + "/distance", m.distance, length);
-    }
+    if (!m.key && !within_length(m.distance, length)) return distance_out_of_range(where + "/distance", m.distance, length);
   }
   return Status();
+}
+
+}  // namespace
+
+Status validate_rail_against_raw_path(const RawRail& rail, const RawPath& path) {
+  return validate_rail_against_shape(rail, path.kind, path.closed, path.knot_count());
+}
+
+Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
+  if (Status s = validate_rail_against_shape(rail, path.kind(), path.closed(), path.knots().size()); !s.ok()) return s;
+  return validate_rail_against_length(rail, path);
 }
 
 Status order_follow_rails(const std::vector<RawRail>& rails, std::vector<std::size_t>* order) {
