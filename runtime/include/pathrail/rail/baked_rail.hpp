@@ -61,6 +61,7 @@ class BakedRail {
   bool has_camera() const noexcept { return has_camera_; }
   WrapMode wrap() const noexcept { return wrap_; }
   TimingMode timing_mode() const noexcept { return timing_mode_; }
+  OrientationMode orientation_mode() const noexcept { return orientation_.mode; }
   /// When the motion begins, and how long it lasts (seconds): T of the rail file format.
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
