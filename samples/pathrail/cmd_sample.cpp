@@ -1,7 +1,9 @@
 // pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]
 //                 [--format csv|json] [--velocity | --crossings] [-o OUT]
 #include <cmath>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -47,7 +49,9 @@ int run_sample(const Argv& argv) {
     if (args.has(flag)) usage_error(std::string(flag) + " is for glTF files (.glb, .gltf)");
   const RailFile file = load_rail_file(filename);
   const RawRail& chosen = select_rail(file, filename, args.value("--rail"));
-  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  // Only the chosen rail and what it follows or looks at are built (and their paths baked).
+  const std::size_t chosen_index = static_cast<std::size_t>(&chosen - file.rails.data());
+  Result<RailSet> set = build_rail_set(file.paths, file.rails, std::vector<std::size_t>{chosen_index});
   if (!set) input_error(filename + ": " + set.status().to_string());
   const int index = set->find(chosen.name);
   const BakedRail& rail = set->rails()[static_cast<std::size_t>(index)];

@@ -277,3 +277,54 @@ TEST_CASE("the Khronos glTF validator reports zero errors on exported files") {
       ++checked;
     }
 }
+
+TEST_CASE("baked rails export directly, byte for byte as their set; a rail looking at another needs its set") {
+  Result<RailFile> file = read_rail_file(std::string(PATHRAIL_SOURCE_DIR) + "/samples/data/camera_rail.json");
+  REQUIRE(file.ok());
+  Result<RailSet> set = build_rail_set(file->paths, file->rails);
+  REQUIRE(set.ok());
+  std::vector<const BakedRail*> alone;  // every rail that does not look at another rail
+  std::vector<std::size_t> indices;
+  for (std::size_t r = 0; r < set->rails().size(); ++r)
+    if (set->rails()[r].target_rail_index() < 0) {
+      alone.push_back(&set->rails()[r]);
+      indices.push_back(r);
+    }
+  REQUIRE_FALSE(alone.empty());
+  // The same rails as a set of their own (built from the file's rails, selected).
+  Result<RailSet> selected = build_rail_set(file->paths, file->rails, indices);
+  REQUIRE(selected.ok());
+  REQUIRE(selected->rails().size() == alone.size());
+  for (bool binary : {false, true}) {
+    GltfExportOptions options;
+    options.binary = binary;
+    Result<std::string> direct = export_gltf(alone, options);
+    Result<std::string> from_set = export_gltf(selected.value(), options);
+    REQUIRE(direct.ok());
+    REQUIRE(from_set.ok());
+    CHECK(direct.value() == from_set.value());
+  }
+  // Written atomically too, and refused without writing on a bad extension.
+  const std::string out = kOut + "/direct_rails.glb";
+  std::remove(out.c_str());
+  REQUIRE(write_gltf_file(alone, out).ok());
+  struct stat info {};
+  CHECK(stat(out.c_str(), &info) == 0);
+  CHECK(write_gltf_file(alone, kOut + "/direct_rails.txt").code() == ErrorCode::kUnsupported);
+  std::vector<const BakedRail*> with_null = alone;
+  with_null.push_back(nullptr);
+  const Result<std::string> null_rail = export_gltf(with_null);
+  REQUIRE_FALSE(null_rail.ok());
+  CHECK(null_rail.status().location() == "rails/" + std::to_string(alone.size()));
+  // A look-at rail with a target rail, on its own: refused, located at its place in the list.
+  const RailSet looking = rails_from(R"({"pathrail": 1,
+    "paths": [{"name": "p", "kind": "linear", "points": [[0,0,0],[10,0,0]]}],
+    "rails": [{"name": "runner", "path": "p", "timing": {"mode": "speed", "speed": 2}},
+              {"name": "cam", "path": "p", "timing": {"mode": "speed", "speed": 1},
+               "orientation": {"mode": "look-at", "target_rail": "runner"}}]})");
+  const Result<std::string> refused = export_gltf(std::vector<const BakedRail*>{&looking.rails()[0], &looking.rails()[1]});
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.status().code() == ErrorCode::kUnsupported);
+  CHECK(refused.status().location() == "/rails/1/orientation/target_rail");
+  CHECK(export_gltf(looking).ok());
+}

@@ -168,15 +168,23 @@ std::vector<double> frame_times(const BakedRail& rail, double fps) {
   return times;
 }
 
+// A rail to export: alone (set null), or rails()[index] of a set, which gives a look-at rail its
+// target rail. `number` locates its errors ("/rails/N") and names an unnamed node.
+struct ExportSource {
+  const BakedRail* rail = nullptr;
+  const RailSet* set = nullptr;
+  std::size_t index = 0;
+  std::size_t number = 0;
+};
+
 // One rail being exported: where its errors are located, its motion's span, and the conversions.
 class RailExport {
  public:
-  RailExport(const RailSet& set, std::size_t r, const GltfExportOptions& export_options)
-      : rail(set.rails()[r]),
+  RailExport(const ExportSource& source, const GltfExportOptions& export_options)
+      : rail(*source.rail),
         options(export_options),
-        where("/rails/" + std::to_string(r)),
-        set_(set),
-        r_(r),
+        where("/rails/" + std::to_string(source.number)),
+        source_(source),
         start_(rail.start_time()),
         end_(rail.start_time() + rail.duration()),
         clamp_(rail.wrap() == WrapMode::kClamp) {}
@@ -190,7 +198,7 @@ class RailExport {
     double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
     at = std::min(std::max(at, start_), end_);
     if (!clamp_ && at >= end_ && rail.duration() > 0.0) at = std::nextafter(end_, -INFINITY);
-    return set_.sample(r_, at);
+    return source_.set ? source_.set->sample(source_.index, at) : rail.sample(at);
   }
 
   /// Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,
@@ -208,8 +216,7 @@ class RailExport {
   const std::string where;  ///< "/rails/N", where its errors are located
 
  private:
-  const RailSet& set_;
-  const std::size_t r_;
+  const ExportSource& source_;
   const double start_, end_;
   const bool clamp_;
 };
@@ -370,8 +377,9 @@ Status write_frame_channels(const RailExport& rx, int node_index, json* node, Ex
 }
 
 // Rail r: its node, named after the rail, with every channel.
-Status export_rail(const RailSet& set, std::size_t r, const GltfExportOptions& options, ExportDoc* out) {
-  const RailExport rx(set, r, options);
+Status export_rail(const ExportSource& source, const GltfExportOptions& options, ExportDoc* out) {
+  const RailExport rx(source, options);
+  const std::size_t r = source.number;
   const int node_index = static_cast<int>(out->doc["nodes"].size());
   json node = {{"name", rx.rail.name().empty() ? "rail " + std::to_string(r) : rx.rail.name()}};
   if (Status s = write_translation(rx, node_index, out); !s) return s;
@@ -407,41 +415,84 @@ Result<std::string> encode(const ExportDoc& out, bool binary) {
   return gltf_glb::make_glb(text, bin, true);
 }
 
-Result<std::string> export_impl(const RailSet& set, const GltfExportOptions& options) {
-  if (set.rails().empty()) return Status(ErrorCode::kOutOfRange, "rails", "nothing to export (no rails)");
+Result<std::string> export_impl(const std::vector<ExportSource>& rails, const GltfExportOptions& options) {
+  if (rails.empty()) return Status(ErrorCode::kOutOfRange, "rails", "nothing to export (no rails)");
   if (!(options.fps > 0.0) || !std::isfinite(options.fps))
     return Status(ErrorCode::kOutOfRange, "fps", "must be a positive finite number");
   if (Status s = check_gltf_axes(options.up_axis, options.unit_scale); !s) return s;
   ExportDoc out;
-  for (std::size_t r = 0; r < set.rails().size(); ++r)
-    if (Status s = export_rail(set, r, options, &out); !s) return s;
+  for (const ExportSource& rail : rails) {
+    if (!rail.set && rail.rail->orientation_mode() == OrientationMode::kLookAt && rail.rail->target_rail_index() >= 0)
+      return Status(ErrorCode::kUnsupported, "/rails/" + std::to_string(rail.number) + "/orientation/target_rail",
+                    "a rail that looks at another rail is exported with its set (export_gltf(const RailSet&))");
+    if (Status s = export_rail(rail, options, &out); !s) return s;
+  }
   finish_document(options, &out);
   return encode(out, options.binary);
 }
 
-}  // namespace
-
-Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& options) {
+// Exports, turning exceptions (out of memory in the JSON library) into an error.
+Result<std::string> export_sources(const std::vector<ExportSource>& rails, const GltfExportOptions& options) {
   try {
-    return export_impl(set, options);
+    return export_impl(rails, options);
   } catch (const std::exception& e) {
     return Status(ErrorCode::kIoError, "", std::string("glTF export failed: ") + e.what());
   }
 }
 
-Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExportOptions options) {
+std::vector<ExportSource> sources_of(const RailSet& set) {
+  std::vector<ExportSource> rails;
+  for (std::size_t r = 0; r < set.rails().size(); ++r) rails.push_back({&set.rails()[r], &set, r, set.file_index(r)});
+  return rails;
+}
+
+std::vector<ExportSource> sources_of(const std::vector<const BakedRail*>& list) {
+  std::vector<ExportSource> rails;
+  for (std::size_t r = 0; r < list.size(); ++r) rails.push_back({list[r], nullptr, 0, r});
+  return rails;
+}
+
+// The extension's format, kUnsupported for any other.
+Status format_of(const std::string& filename, GltfExportOptions* options) {
   std::string lower;
   for (char c : filename) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
   const auto ends_with = [&](const char* ext) {
     const std::size_t n = std::strlen(ext);
     return lower.size() >= n && lower.compare(lower.size() - n, n, ext) == 0;
   };
-  if (ends_with(".glb")) options.binary = true;
-  else if (ends_with(".gltf")) options.binary = false;
+  if (ends_with(".glb")) options->binary = true;
+  else if (ends_with(".gltf")) options->binary = false;
   else return Status(ErrorCode::kUnsupported, "", filename + ": the file name must end in .glb or .gltf");
-  Result<std::string> bytes = export_gltf(set, options);
+  return Status();
+}
+
+Status write_sources(const std::vector<ExportSource>& rails, const std::string& filename, GltfExportOptions options) {
+  if (Status s = format_of(filename, &options); !s) return s;
+  Result<std::string> bytes = export_sources(rails, options);
   if (!bytes) return bytes.status();
   return write_file_atomic(filename, bytes.value());
+}
+
+}  // namespace
+
+Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& options) {
+  return export_sources(sources_of(set), options);
+}
+
+Result<std::string> export_gltf(const std::vector<const BakedRail*>& rails, const GltfExportOptions& options) {
+  for (std::size_t r = 0; r < rails.size(); ++r)
+    if (!rails[r]) return Status(ErrorCode::kMissingField, "rails/" + std::to_string(r), "null rail");
+  return export_sources(sources_of(rails), options);
+}
+
+Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExportOptions options) {
+  return write_sources(sources_of(set), filename, options);
+}
+
+Status write_gltf_file(const std::vector<const BakedRail*>& rails, const std::string& filename, GltfExportOptions options) {
+  for (std::size_t r = 0; r < rails.size(); ++r)
+    if (!rails[r]) return Status(ErrorCode::kMissingField, "rails/" + std::to_string(r), "null rail");
+  return write_sources(sources_of(rails), filename, options);
 }
 
 }  // namespace pathrail

@@ -273,7 +273,7 @@ struct GltfExportOptions {
   double unit_scale = 1.0;
 };
 
-/// Exports every rail of `set` (with the given file names, one per rail, for node names) as a
+/// Exports every rail of `set` (errors located at "/rails/I", I the rail's file index) as a
 /// glTF 2.0 asset in memory. Per rail, a node (a perspective camera node with the rail's yfov,
 /// znear and a finite zfar when it has a camera) and, in one animation shared by all rails:
 ///  - translation, CUBICSPLINE: when the rail uses `keys` timing, one key per knot with the Bézier
@@ -290,10 +290,19 @@ struct GltfExportOptions {
 /// Never throws.
 Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& options = {});
 
+/// Exports rails directly, as built (build_rail on a shared path, or picked from sets), each
+/// sampled by BakedRail::sample; errors are located at "/rails/N" with N its place in `rails`. A
+/// rail that looks at another rail needs its set for the target's motion: kUnsupported at
+/// "/rails/N/orientation/target_rail" (export the set instead); a null rail is kMissingField.
+Result<std::string> export_gltf(const std::vector<const BakedRail*>& rails, const GltfExportOptions& options = {});
+
 /// Exports (as export_gltf) and writes `filename` atomically (write_file_atomic): GLB for ".glb",
 /// embedded .gltf for ".gltf" (case-insensitive); other extensions are kUnsupported. On any error
 /// the old file is untouched. Errors about the file (its extension, and write_file_atomic's) have
 /// an empty location and name the file in the message; export errors are export_gltf's.
 Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExportOptions options = {});
+/// The same for rails given directly (as the export_gltf above).
+Status write_gltf_file(const std::vector<const BakedRail*>& rails, const std::string& filename,
+                       GltfExportOptions options = {});
 
 }  // namespace pathrail
