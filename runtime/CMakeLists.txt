@@ -23,7 +23,7 @@ add_library(pathrail_runtime
   src/motion/rail_profile.cpp
   src/motion/nearest_point.cpp
   src/motion/auto_dolly.cpp
-  # rail: raw rail, rail builder, baked rail, rail set, frames, channels, markers, batch
+  # rail: raw rail, rail builder, baked rail, rail set, frames, channels, markers, key anchors, batch
   src/rail/rail_modes.cpp
   src/rail/raw_rail.cpp
   src/rail/rail_check.cpp
@@ -33,6 +33,7 @@ add_library(pathrail_runtime
   src/rail/frames.cpp
   src/rail/curves_1d.cpp
   src/rail/markers.cpp
+  src/rail/key_anchors.cpp
   src/rail/rail_batch.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)

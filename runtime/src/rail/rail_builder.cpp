@@ -9,6 +9,7 @@
 #include "detail/quat_math.hpp"
 #include "pathrail/motion/auto_dolly.hpp"
 #include "pathrail/motion/rail_profile.hpp"
+#include "pathrail/rail/key_anchors.hpp"
 #include "pathrail/rail/rail_check.hpp"
 #include "rail/timing_curves.hpp"
 
@@ -139,21 +140,23 @@ class RailBuilderAccess {
     return Status();
   }
 
-  // Roll, scale and the camera; key distances wrap with the period L on a closed path.
+  // Roll, scale and the camera; key distances wrap with the period L on a closed path. Knot and
+  // ratio keys are placed on the path first, then curved exactly as distance keys.
   static void bake_channels(const RawRail& raw, BakedRail* rail) {
-    const double period = rail->path_->closed() ? rail->path_->length() : 0.0;
+    const BakedPath& path = *rail->path_;
+    const double period = path.closed() ? path.length() : 0.0;
     if (!raw.roll.empty()) {
-      rail->roll_ = KeyCurve<double>(raw.roll, period);
+      rail->roll_ = KeyCurve<double>(resolve_keys(raw.roll, raw.roll_anchors, path), period);
       rail->has_roll_ = true;
     }
     if (!raw.scale.empty()) {
-      rail->scale_ = KeyCurve<glm::dvec3>(raw.scale, period);
+      rail->scale_ = KeyCurve<glm::dvec3>(resolve_keys(raw.scale, raw.scale_anchors, path), period);
       rail->has_scale_ = true;
     }
     rail->has_camera_ = raw.has_camera;
     rail->camera_ = raw.camera;
     if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
-      rail->yfov_ = KeyCurve<double>(raw.camera.yfov_keys, period);
+      rail->yfov_ = KeyCurve<double>(resolve_keys(raw.camera.yfov_keys, raw.camera.yfov_anchors, path), period);
       rail->has_yfov_keys_ = true;
     }
   }
@@ -178,7 +181,7 @@ class RailBuilderAccess {
     list.reserve(raw.markers.size());
     for (const RailMarker& m : raw.markers) {
       // Distances may exceed L by the rail-file tolerance (rail_check.cpp); they are at the end.
-      list.push_back(m.key ? marker_at_key(path, *m.key, m.name) : Marker{m.name, std::min(m.distance, length)});
+      list.push_back(m.key ? marker_at_key(path, *m.key, m.name) : Marker{m.name, resolve_marker_distance(m, path)});
     }
     const bool closed = raw.wrap == WrapMode::kLoop || (raw.wrap == WrapMode::kClamp && path.closed());
     Result<MarkerSet> set = build_markers(length, closed, std::move(list));

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "pathrail/rail/key_anchors.hpp"
+
 namespace pathrail {
 
 namespace {
@@ -31,11 +33,69 @@ Status distance_out_of_range(std::string location, double d, double length) {
                 "distance " + number_text(d) + " is outside the path's length [0, " + number_text(length) + "]");
 }
 
+// The distance keys of a list within [0, L] (a knot or ratio key's pair distance is not used).
 template <typename V>
-Status check_key_distances(const std::vector<std::pair<double, V>>& keys, const std::string& what, double length) {
+Status check_key_distances(const std::vector<std::pair<double, V>>& keys, const std::vector<KeyAnchor>& anchors,
+                           const std::string& what, double length) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (anchor_of(anchors, i).kind != KeyAnchor::Kind::kDistance) continue;
     if (!within_length(keys[i].first, length)) {
       return distance_out_of_range(what + "/" + std::to_string(i) + "/0", keys[i].first, length);
+    }
+  }
+  return Status();
+}
+
+// The field that places key i: "roll/I/0" (a pair's distance), "roll/I/key" or "roll/I/ratio".
+std::string anchor_location(const std::string& what, std::size_t i, const KeyAnchor& anchor) {
+  const std::string at = what + "/" + std::to_string(i);
+  switch (anchor.kind) {
+    case KeyAnchor::Kind::kDistance: break;
+    case KeyAnchor::Kind::kKnot: return at + "/key";
+    case KeyAnchor::Kind::kRatio: return at + "/ratio";
+  }
+  return at + "/0";
+}
+
+// A list with knot or ratio keys: the distances they resolve to must strictly increase, as a list
+// of distance keys must (RawRail::validate checks those without the path).
+template <typename V>
+Status check_resolved_order(const std::vector<std::pair<double, V>>& keys, const std::vector<KeyAnchor>& anchors,
+                            const std::string& what, const BakedPath& path) {
+  if (!uses_path_anchors(anchors)) return Status();
+  double previous = 0.0;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const double d = anchor_distance(anchor_of(anchors, i), keys[i].first, path);
+    if (i > 0 && !(d > previous)) {
+      return Status(ErrorCode::kNotIncreasing, anchor_location(what, i, anchor_of(anchors, i)),
+                    "key " + std::to_string(i) + " is placed at distance " + number_text(d) +
+                        ", which does not come after key " + std::to_string(i - 1) + " (at " + number_text(previous) +
+                        ")");
+    }
+    previous = d;
+  }
+  return Status();
+}
+
+template <typename V>
+Status check_key_list(const std::vector<std::pair<double, V>>& keys, const std::vector<KeyAnchor>& anchors,
+                      const std::string& what, const BakedPath& path) {
+  if (Status s = check_key_distances(keys, anchors, what, path.length()); !s.ok()) return s;
+  return check_resolved_order(keys, anchors, what, path);
+}
+
+Status knot_out_of_range(std::string location, std::size_t knot, std::size_t knots) {
+  return Status(ErrorCode::kOutOfRange, std::move(location),
+                "knot " + std::to_string(knot) + " does not exist (the path's knots are 0 .. " +
+                    std::to_string(knots - 1) + ")");
+}
+
+// Knot keys of a list at knots that exist.
+Status check_key_knots(const std::vector<KeyAnchor>& anchors, const std::string& what, std::size_t knots) {
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    const KeyAnchor& a = anchors[i];
+    if (a.kind == KeyAnchor::Kind::kKnot && a.knot + 1 > knots) {
+      return knot_out_of_range(what + "/" + std::to_string(i) + "/key", a.knot, knots);
     }
   }
   return Status();
@@ -87,14 +147,15 @@ Status validate_rail_against_shape(const RawRail& rail, PathKind kind, bool clos
     }
   }
 
-  // Markers (extension) at a knot: a knot that exists.
+  // Keys and markers (extension) at a knot: a knot that exists.
+  if (Status s = check_key_knots(rail.roll_anchors, "roll", knots); !s.ok()) return s;
+  if (Status s = check_key_knots(rail.scale_anchors, "scale", knots); !s.ok()) return s;
+  if (rail.has_camera) {
+    if (Status s = check_key_knots(rail.camera.yfov_anchors, "camera/yfov_keys", knots); !s.ok()) return s;
+  }
   for (std::size_t i = 0; i < rail.markers.size(); ++i) {
     const RailMarker& m = rail.markers[i];
-    if (m.key && *m.key + 1 > knots) {
-      return Status(ErrorCode::kOutOfRange, "markers/" + std::to_string(i) + "/key",
-                    "knot " + std::to_string(*m.key) + " does not exist (the path's knots are 0 .. " +
-                        std::to_string(knots - 1) + ")");
-    }
+    if (m.key && *m.key + 1 > knots) return knot_out_of_range("markers/" + std::to_string(i) + "/key", *m.key, knots);
   }
   return Status();
 }
@@ -112,10 +173,11 @@ Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) 
     }
   }
 
-  if (Status s = check_key_distances(rail.roll, "roll", length); !s.ok()) return s;
-  if (Status s = check_key_distances(rail.scale, "scale", length); !s.ok()) return s;
+  if (Status s = check_key_list(rail.roll, rail.roll_anchors, "roll", path); !s.ok()) return s;
+  if (Status s = check_key_list(rail.scale, rail.scale_anchors, "scale", path); !s.ok()) return s;
   if (rail.has_camera) {
-    if (Status s = check_key_distances(rail.camera.yfov_keys, "camera/yfov_keys", length); !s.ok()) return s;
+    const RailCamera& camera = rail.camera;
+    if (Status s = check_key_list(camera.yfov_keys, camera.yfov_anchors, "camera/yfov_keys", path); !s.ok()) return s;
   }
   // Markers (extension): at a distance within [0, L]; none where the motion repeats with period 0
   // (a closed path, or a loop rail, of zero length).
@@ -125,7 +187,8 @@ Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) 
     if ((path.closed() || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
       return Status(ErrorCode::kUnsupported, where, "markers on a closed path or loop rail of zero length");
     }
-    if (!m.key && !within_length(m.distance, length)) return distance_out_of_range(where + "/distance", m.distance, length);
+    const bool at_distance = !m.key && !m.ratio;
+    if (at_distance && !within_length(m.distance, length)) return distance_out_of_range(where + "/distance", m.distance, length);
   }
   return Status();
 }

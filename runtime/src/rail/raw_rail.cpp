@@ -104,15 +104,22 @@ Status check_finite3(const glm::dvec3& v, const std::string& location, const cha
   return Status();
 }
 
-// The value of key i of the distance list `what` (roll, camera/yfov_keys: a number; scale: three).
-Status check_key_value(double value, const char* what, std::size_t i) {
-  if (!std::isfinite(value)) return not_finite(index_location(what, i, 1), "value");
+// The value of a key (roll, camera/yfov_keys: a number; scale: three) at `location`: "roll/I/1"
+// in a pair, "roll/I/value" in a knot or ratio key.
+Status check_key_value(double value, const std::string& location) {
+  if (!std::isfinite(value)) return not_finite(location, "value");
   return Status();
 }
 
-Status check_key_value(const glm::dvec3& scale, const char* what, std::size_t i) {
+Status check_key_value(const glm::dvec3& scale, const std::string& location) {
   if (finite3(scale)) return Status();
-  return check_finite3(scale, index_location(what, i, 1), "scale");
+  return check_finite3(scale, location, "scale");
+}
+
+// Where key i's value is: a distance key is a pair [distance, value], the others are objects.
+std::string value_location(const char* what, std::size_t i, const KeyAnchor& anchor) {
+  if (anchor.kind == KeyAnchor::Kind::kDistance) return index_location(what, i, 1);
+  return index_location(what, i) + "/value";
 }
 
 // Keys [[distance, value], ...] over distance: finite, distances >= 0 and strictly increasing.
@@ -122,11 +129,56 @@ Status check_distance_list(const std::vector<std::pair<double, Value>>& keys, co
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const double d = keys[i].first;
     if (!std::isfinite(d)) return not_finite(index_location(what, i, 0), "distance");
-    if (Status s = check_key_value(keys[i].second, what, i); !s.ok()) return s;
+    if (Status s = check_key_value(keys[i].second, index_location(what, i, 1)); !s.ok()) return s;
     if (!(d >= 0.0)) return negative_distance(index_location(what, i, 0), d);
     if (i > 0 && !(d > keys[i - 1].first)) {
       return out_of_order(index_location(what, i, 0), "distance", d, "does not increase", i - 1, keys[i - 1].first);
     }
+  }
+  return Status();
+}
+
+// A ratio (of a key or a marker) at `location`: finite and in [0, 1].
+Status check_ratio(double ratio, const std::string& location) {
+  if (!std::isfinite(ratio)) return not_finite(location, "ratio");
+  if (!(ratio >= 0.0 && ratio <= 1.0)) {
+    return Status(ErrorCode::kOutOfRange, location, "ratio must be in [0, 1], got " + number_text(ratio));
+  }
+  return Status();
+}
+
+// One key of a list with knot or ratio keys: its anchor's own rules and a finite value. Knots are
+// checked against the path, and the order once the keys are placed on it (rail_check.cpp).
+template <typename Value>
+Status check_anchored_key(const std::pair<double, Value>& key, const KeyAnchor& anchor, const char* what,
+                          std::size_t i) {
+  if (anchor.kind == KeyAnchor::Kind::kDistance && !std::isfinite(key.first)) {
+    return not_finite(index_location(what, i, 0), "distance");
+  }
+  if (anchor.kind == KeyAnchor::Kind::kRatio) {
+    if (!std::isfinite(anchor.ratio)) return not_finite(index_location(what, i) + "/ratio", "ratio");
+  }
+  if (Status s = check_key_value(key.second, value_location(what, i, anchor)); !s.ok()) return s;
+  if (anchor.kind == KeyAnchor::Kind::kRatio) return check_ratio(anchor.ratio, index_location(what, i) + "/ratio");
+  if (anchor.kind == KeyAnchor::Kind::kDistance && !(key.first >= 0.0)) {
+    return negative_distance(index_location(what, i, 0), key.first);
+  }
+  return Status();
+}
+
+// A key list with its anchors: all distances keep the distance-list rules (and their locations);
+// with knot or ratio keys each key is checked on its own.
+template <typename Value>
+Status check_key_list(const std::vector<std::pair<double, Value>>& keys, const std::vector<KeyAnchor>& anchors,
+                      const char* what) {
+  if (!anchors.empty() && anchors.size() != keys.size()) {
+    return Status(ErrorCode::kBadCount, what,
+                  "expected " + std::to_string(keys.size()) + " anchors (one per key), got " +
+                      std::to_string(anchors.size()));
+  }
+  if (!uses_path_anchors(anchors)) return check_distance_list(keys, what);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (Status s = check_anchored_key(keys[i], anchors[i], what, i); !s.ok()) return s;
   }
   return Status();
 }
@@ -302,10 +354,11 @@ Status check_camera(const RailCamera& camera) {
     return Status(ErrorCode::kOutOfRange, "camera/zfar",
                   "zfar must be > znear (" + number_text(camera.znear) + "), got " + number_text(camera.zfar));
   }
-  if (Status s = check_distance_list(camera.yfov_keys, "camera/yfov_keys"); !s.ok()) return s;
+  const char* what = "camera/yfov_keys";
+  if (Status s = check_key_list(camera.yfov_keys, camera.yfov_anchors, what); !s.ok()) return s;
   for (std::size_t i = 0; i < camera.yfov_keys.size(); ++i) {
     const double v = camera.yfov_keys[i].second;
-    if (!valid_yfov(v)) return yfov_out_of_range(index_location("camera/yfov_keys", i, 1), v);
+    if (!valid_yfov(v)) return yfov_out_of_range(value_location(what, i, anchor_of(camera.yfov_anchors, i)), v);
   }
   return Status();
 }
@@ -318,8 +371,8 @@ bool csv_safe(const std::string& name) {
   return true;
 }
 
-// Markers (extension): named, at a finite distance >= 0 or at a knot (checked against the path in
-// rail_check.cpp).
+// Markers (extension): named, at a finite distance >= 0, at a knot (checked against the path in
+// rail_check.cpp) or at a ratio in [0, 1].
 Status check_marker(const RailMarker& m, std::size_t i) {
   const std::string where = index_location("markers", i);
   if (m.name.empty()) return Status(ErrorCode::kMissingField, where + "/name", "a marker needs a non-empty name");
@@ -327,6 +380,10 @@ Status check_marker(const RailMarker& m, std::size_t i) {
     return Status(ErrorCode::kOutOfRange, where + "/name",
                   "a marker name may not contain commas, quotes or control characters");
   }
+  if (m.key && m.ratio) {
+    return Status(ErrorCode::kUnsupported, where + "/ratio", "a marker takes one of distance, key and ratio");
+  }
+  if (m.ratio) return check_ratio(*m.ratio, where + "/ratio");
   if (m.key) return Status();
   if (!std::isfinite(m.distance)) return not_finite(where + "/distance", "distance");
   if (!(m.distance >= 0.0)) return negative_distance(where + "/distance", m.distance);
@@ -364,8 +421,8 @@ Status RawRail::validate() const {
   if (path.empty()) return Status(ErrorCode::kMissingField, "path", "a rail needs the name of its path");
   if (Status s = check_timing(timing, name); !s.ok()) return s;
   if (Status s = check_orientation(orientation, name); !s.ok()) return s;
-  if (Status s = check_distance_list(roll, "roll"); !s.ok()) return s;
-  if (Status s = check_distance_list(scale, "scale"); !s.ok()) return s;
+  if (Status s = check_key_list(roll, roll_anchors, "roll"); !s.ok()) return s;
+  if (Status s = check_key_list(scale, scale_anchors, "scale"); !s.ok()) return s;
   if (has_camera) {
     if (Status s = check_camera(camera); !s.ok()) return s;
   }

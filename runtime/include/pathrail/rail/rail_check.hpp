@@ -1,7 +1,8 @@
 // Checks of a rail that need its path: the path's shape (a step path taking only `keys` timing,
-// rotation keys one per knot, knot markers at knots that exist, no ping-pong follow on a loop),
-// which the raw path tells, and its length L (roll, scale, yfov, distance keys and markers within
-// [0, L]), which needs the baked path.
+// rotation keys one per knot, knot keys and knot markers at knots that exist, no ping-pong follow
+// on a loop), which the raw path tells, and its length L (roll, scale, yfov, distance keys and
+// markers within [0, L]; keys placed by knot or ratio in strictly increasing order), which needs
+// the baked path.
 #pragma once
 
 #include <cstddef>

@@ -81,23 +81,59 @@ struct RailOrientation {
   RotationInterpolation interpolation = RotationInterpolation::kSlerp;
 };
 
+/// Where a roll, scale or yfov key sits along the path (rail file version 2): at its pair's
+/// distance, at a knot (its cumulative distance, so the key follows the knot when the path changes
+/// and can be moved by remap_knot_anchors(), key_anchors.hpp), or at a fraction of the length
+/// (ratio * L, so it keeps its place when the path is stretched). A key list's anchors are kept in
+/// a vector parallel to its pairs (RawRail::roll_anchors...); an empty one means every key is at
+/// its distance, which is all a version-1 file holds. For a knot or ratio key the pair's distance
+/// is not used (the reader sets it to 0): the builder resolves it from the path.
+struct KeyAnchor {
+  enum class Kind { kDistance, kKnot, kRatio };
+  Kind kind = Kind::kDistance;
+  std::size_t knot = 0;  ///< kKnot: the knot index, 0 .. segments.
+  double ratio = 0.0;    ///< kRatio: the fraction of the path's length, in [0, 1].
+
+  static KeyAnchor at_distance() noexcept { return KeyAnchor{}; }
+  static KeyAnchor at_knot(std::size_t k) noexcept { return KeyAnchor{Kind::kKnot, k, 0.0}; }
+  static KeyAnchor at_ratio(double r) noexcept { return KeyAnchor{Kind::kRatio, 0, r}; }
+};
+
+/// The anchor of key i of a list (distance when the list is empty or shorter).
+inline KeyAnchor anchor_of(const std::vector<KeyAnchor>& anchors, std::size_t i) noexcept {
+  return i < anchors.size() ? anchors[i] : KeyAnchor{};
+}
+
+/// True when some anchor is a knot or a ratio: the keys' places then need the path (and the list
+/// needs rail file version 2).
+inline bool uses_path_anchors(const std::vector<KeyAnchor>& anchors) noexcept {
+  for (const KeyAnchor& a : anchors)
+    if (a.kind != KeyAnchor::Kind::kDistance) return true;
+  return false;
+}
+
 struct RailCamera {
   double yfov = 0.8;    ///< Radians, in (0, pi).
   double znear = 0.1;   ///< World units, > 0.
   double zfar = 1000;   ///< World units, > znear.
   std::vector<std::pair<double, double>> yfov_keys;  ///< (distance, radians).
+  std::vector<KeyAnchor> yfov_anchors{};  ///< Parallel to yfov_keys, or empty (all distances).
 };
 
-/// A named marker on a rail's path (rail-file `markers`, an extension of the rail file format): either at a
-/// distance along the path or at a knot. Baked into the rail's MarkerSet (markers.hpp).
+/// A named marker on a rail's path (rail-file `markers`, an extension of the rail file format): at a
+/// distance along the path, at a knot, or at a fraction of the length. Baked into the rail's
+/// MarkerSet (markers.hpp).
 struct RailMarker {
   std::string name;  ///< Non-empty; need not be unique (crossings report the marker's index).
-  /// World units along the path, in [0, L] (used when `key` is empty). On a closed path L is the
-  /// seam, the same place as 0.
+  /// World units along the path, in [0, L] (used when `key` and `ratio` are empty). On a closed
+  /// path L is the seam, the same place as 0.
   double distance = 0.0;
   /// Knot index in [0, segments]: the marker sits at that knot's cumulative distance. The file
   /// keeps it as a key (the writer writes `key`, not the distance).
   std::optional<std::size_t> key;
+  /// Fraction of the path's length in [0, 1] (rail file version 2): the marker sits at ratio * L.
+  /// Not with `key`.
+  std::optional<double> ratio{};
 };
 
 struct RawRail {
@@ -107,7 +143,9 @@ struct RawRail {
   WrapMode wrap = WrapMode::kClamp;
   RailOrientation orientation;
   std::vector<std::pair<double, double>> roll;  ///< (distance, radians), distances strictly increasing.
+  std::vector<KeyAnchor> roll_anchors{};  ///< Parallel to roll, or empty (all distances); KeyAnchor.
   std::vector<std::pair<double, glm::dvec3>> scale;  ///< (distance, [sx, sy, sz]).
+  std::vector<KeyAnchor> scale_anchors{};  ///< Parallel to scale, or empty (all distances).
   bool has_camera = false;  ///< True when the rail has a `camera` object (the sampler then outputs yfov).
   RailCamera camera;
   std::vector<RailMarker> markers;  ///< Optional, in file order (extension; see RailMarker).
@@ -130,12 +168,20 @@ struct RawRail {
   ///     "orientation/target_rail" when both), and target_rail != name (kUnresolvedName); kKeys: at
   ///     least one rotation (kMissingField), each finite ("orientation/rotations/I/K", K in file order
   ///     x, y, z, w) and of length 1 within 1e-3 (kOutOfRange; they are normalized when baked);
-  ///  4. roll, scale (and camera yfov_keys): finite, distances >= 0 and strictly increasing;
+  ///  4. roll, scale (and camera yfov_keys): an anchor list empty or one per key (kBadCount at
+  ///     "roll"); values finite; distances finite and >= 0; ratios finite (kNotFinite) and in
+  ///     [0, 1] (kOutOfRange at "roll/I/ratio"). Distances strictly increasing when every key is
+  ///     at a distance; a list with knot or ratio keys is checked for order once the keys are
+  ///     placed on the path (validate_rail_against_path). Locations of a knot or ratio key (an
+  ///     object in the file): "roll/I/key", "roll/I/ratio", "roll/I/value" ("scale/I/value/K");
   ///  5. with has_camera: yfov in (0, pi), znear > 0, zfar > znear, yfov_keys values in (0, pi);
-  ///  6. markers: a non-empty name (kMissingField at "markers/I/name"); without a key, a finite
-  ///     distance (kNotFinite) >= 0 (kOutOfRange at "markers/I/distance").
+  ///  6. markers: a non-empty name (kMissingField at "markers/I/name"); not both key and ratio
+  ///     (kUnsupported at "markers/I/ratio"); a ratio finite and in [0, 1] ("markers/I/ratio");
+  ///     else, without a key, a finite distance (kNotFinite) >= 0 (kOutOfRange at
+  ///     "markers/I/distance").
   /// Fields that do not belong to the modes in use (e.g. `speed` in kKeys timing) are not checked.
-  /// The path-dependent rules (distances <= L, one rotation per knot, step paths) are in
+  /// The path-dependent rules (distances <= L, one rotation per knot, step paths, knot anchors
+  /// at knots that exist, the order of keys placed by knot or ratio) are in
   /// validate_rail_against_path() (rail_check.hpp). Whether target_rail names an existing rail is
   /// the reader's check (it needs the other rails).
   Status validate() const;
