@@ -33,6 +33,12 @@ target_link_libraries(bench_pathrail PRIVATE pathrail_bench_support benchmark::b
 pathrail_set_warnings(bench_pathrail)
 pathrail_set_determinism(bench_pathrail)
 
+# Many rails on one path: build cost against one path bake, bytes per rail, a 65,536-rail file.
+add_executable(bench_shared_rails bench_shared_rails.cpp)
+target_link_libraries(bench_shared_rails PRIVATE pathrail_bench_support pathrail::json benchmark::benchmark)
+pathrail_set_warnings(bench_shared_rails)
+pathrail_set_determinism(bench_shared_rails)
+
 # Callgrind: instruction counts of the sample paths. A copy of the runtime built with -O3 -mavx2
 # -mfma (its sources read from the runtime target, so the list stays in sync), a plain executable
 # (no Google Benchmark) that runs each kernel a fixed number of times between CALLGRIND_TOGGLE_COLLECT
