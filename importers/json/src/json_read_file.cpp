@@ -43,13 +43,17 @@ Status Reader::read_file(const Json& root, RailFile* out) {
 
   const Json* version = find_field(root, "pathrail");
   if (!version) return missing("", "pathrail");
-  if (!version->is_number_integer()) return wrong_type("/pathrail", "the integer format version 1", *version);
-  const bool is_one =
-      version->is_number_unsigned() ? version->get<std::uint64_t>() == 1 : version->get<std::int64_t>() == 1;
-  if (!is_one) {
+  if (!version->is_number_integer()) return wrong_type("/pathrail", "the integer format version 1 or 2", *version);
+  // Compared as the JSON integer it is: a cast could wrap 2^32 + 1 to 1.
+  const auto is = [version](std::uint64_t v) {
+    return version->is_number_unsigned() ? version->get<std::uint64_t>() == v
+                                         : version->get<std::int64_t>() == static_cast<std::int64_t>(v);
+  };
+  if (!is(1) && !is(2)) {
     return Status(ErrorCode::kUnsupported, "/pathrail",
-                  "unsupported format version " + version->dump() + " (this reader knows version 1)");
+                  "unsupported format version " + version->dump() + " (this reader knows versions 1 and 2)");
   }
+  version_ = is(2) ? 2 : 1;
 
   const Json* paths = find_field(root, "paths");
   if (!paths) return missing("", "paths");

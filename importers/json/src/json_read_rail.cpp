@@ -191,23 +191,84 @@ Status Reader::read_orientation_keys(const Json& v, const std::string& pointer, 
   return unknown_fields(v, pointer, {"mode", "forward", "rotations", "interpolation"});
 }
 
-Status Reader::read_scale(const Json& v, const std::string& pointer, std::vector<std::pair<double, glm::dvec3>>* out) {
+namespace {
+
+// [distance, value]: two numbers for roll and yfov, a distance and [sx, sy, sz] for scale.
+Status read_pair(const Json& key, const std::string& pointer, std::pair<double, double>* out) {
+  double c[2];
+  if (Status s = get_numbers(key, pointer, 2, c); !s.ok()) return s;
+  *out = {c[0], c[1]};
+  return Status();
+}
+
+Status read_pair(const Json& key, const std::string& pointer, std::pair<double, glm::dvec3>* out) {
+  if (!key.is_array()) return wrong_type(pointer, "[distance, [sx, sy, sz]]", key);
+  if (key.size() != 2) {
+    return Status(ErrorCode::kWrongType, pointer,
+                  "expected [distance, [sx, sy, sz]] (2 elements), got " + std::to_string(key.size()) + " elements");
+  }
+  if (Status s = get_number(key[0], child(pointer, std::size_t{0}), &out->first); !s.ok()) return s;
+  return get_vec3(key[1], child(pointer, std::size_t{1}), &out->second);
+}
+
+Status read_value(const Json& v, const std::string& pointer, double* out) { return get_number(v, pointer, out); }
+Status read_value(const Json& v, const std::string& pointer, glm::dvec3* out) { return get_vec3(v, pointer, out); }
+
+}  // namespace
+
+// The knot or ratio that places an object key: exactly one of `key` and `ratio`.
+Status Reader::read_key_anchor(const Json& key, const std::string& pointer, KeyAnchor* anchor) {
+  const Json* knot = find_field(key, "key");
+  const Json* ratio = find_field(key, "ratio");
+  if (knot && ratio) return Status(ErrorCode::kUnsupported, child(pointer, "ratio"), "give either `key` or `ratio`, not both");
+  if (!knot && !ratio) {
+    return Status(ErrorCode::kMissingField, child(pointer, "key"),
+                  "an object key needs `key` (a knot index) or `ratio` (a fraction of the length); a key at a "
+                  "distance is [distance, value]");
+  }
+  if (knot) {
+    anchor->kind = KeyAnchor::Kind::kKnot;
+    return read_knot_index(*knot, child(pointer, "key"), &anchor->knot);
+  }
+  anchor->kind = KeyAnchor::Kind::kRatio;
+  return get_number(*ratio, child(pointer, "ratio"), &anchor->ratio);  // its range: RawRail::validate
+}
+
+// {"key": K, "value": V} or {"ratio": R, "value": V}. A version-1 reader would misread (or refuse)
+// them, so a version-1 file may not hold them.
+template <typename Value>
+Status Reader::read_object_key(const Json& key, const std::string& pointer, std::pair<double, Value>* out,
+                               KeyAnchor* anchor) {
+  if (version_ < 2) {
+    return Status(ErrorCode::kUnsupported, pointer,
+                  "a key placed by `key` or `ratio` (an object) needs \"pathrail\": 2");
+  }
+  if (Status s = read_key_anchor(key, pointer, anchor); !s.ok()) return s;
+  const Json* value = find_field(key, "value");
+  if (!value) return missing(pointer, "value");
+  out->first = 0.0;  // not used: the builder places the key on the path
+  if (Status s = read_value(*value, child(pointer, "value"), &out->second); !s.ok()) return s;
+  return unknown_fields(key, pointer, {"key", "ratio", "value"});
+}
+
+template <typename Value>
+Status Reader::read_keys(const Json& v, const std::string& pointer, std::vector<std::pair<double, Value>>* out,
+                         std::vector<KeyAnchor>* anchors) {
   if (Status s = check_array(v, pointer, options_.max_points_per_path, "keys"); !s.ok()) return s;
   out->reserve(v.size());
+  std::vector<KeyAnchor> placed;  // allocated at the first object key
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const Json& key = v[i];
     const std::string key_pointer = child(pointer, i);
-    if (!key.is_array()) return wrong_type(key_pointer, "[distance, [sx, sy, sz]]", key);
-    if (key.size() != 2) {
-      return Status(ErrorCode::kWrongType, key_pointer,
-                    "expected [distance, [sx, sy, sz]] (2 elements), got " + std::to_string(key.size()) + " elements");
+    std::pair<double, Value> key{};
+    if (!v[i].is_object()) {
+      if (Status s = read_pair(v[i], key_pointer, &key); !s.ok()) return s;
+    } else {
+      if (placed.empty()) placed.resize(v.size());
+      if (Status s = read_object_key(v[i], key_pointer, &key, &placed[i]); !s.ok()) return s;
     }
-    double d = 0.0;
-    glm::dvec3 s3;
-    if (Status s = get_number(key[0], child(key_pointer, std::size_t{0}), &d); !s.ok()) return s;
-    if (Status s = get_vec3(key[1], child(key_pointer, std::size_t{1}), &s3); !s.ok()) return s;
-    out->emplace_back(d, s3);
+    out->push_back(key);
   }
+  *anchors = std::move(placed);
   return Status();
 }
 
@@ -221,12 +282,15 @@ Status Reader::read_camera(const Json& v, const std::string& pointer, RailCamera
     }
   }
   if (const Json* keys = find_field(v, "yfov_keys")) {
-    if (Status s = read_pairs(*keys, child(pointer, "yfov_keys"), &camera->yfov_keys); !s.ok()) return s;
+    if (Status s = read_keys(*keys, child(pointer, "yfov_keys"), &camera->yfov_keys, &camera->yfov_anchors); !s.ok()) {
+      return s;
+    }
   }
   return unknown_fields(v, pointer, {"yfov", "znear", "zfar", "yfov_keys"});
 }
 
-// Markers (extension): [{"name": N, "distance": D} or {"name": N, "key": K}, ...].
+// Markers (extension): [{"name": N, "distance": D}, {"name": N, "key": K} or (version 2)
+// {"name": N, "ratio": R}, ...].
 Status Reader::read_markers(const Json& v, const std::string& pointer, std::vector<RailMarker>* out) {
   if (Status s = check_array(v, pointer, options_.max_points_per_path, "markers"); !s.ok()) return s;
   out->reserve(v.size());
@@ -238,7 +302,21 @@ Status Reader::read_markers(const Json& v, const std::string& pointer, std::vect
   return Status();
 }
 
-// One marker: a name and exactly one of distance and key; key a non-negative integer (a knot index).
+Status Reader::read_knot_index(const Json& v, const std::string& pointer, std::size_t* out) {
+  const bool integer = v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+  if (!integer && v.is_number()) {
+    return Status(ErrorCode::kWrongType, pointer, "expected a knot index (an integer >= 0), got " + v.dump());
+  }
+  if (!integer) return wrong_type(pointer, "a knot index (an integer >= 0)", v);
+  const std::uint64_t k = v.get<std::uint64_t>();
+  if (k > options_.max_points_per_path) {
+    return Status(ErrorCode::kOutOfRange, pointer, "knot " + std::to_string(k) + " does not exist");
+  }
+  *out = static_cast<std::size_t>(k);
+  return Status();
+}
+
+// One marker: a name and exactly one of distance, key (a knot index) and ratio (version 2).
 Status Reader::read_marker(const Json& m, const std::string& item, RailMarker* marker) {
   if (Status s = expect_object(m, item); !s.ok()) return s;
   const Json* name = find_field(m, "name");
@@ -246,27 +324,32 @@ Status Reader::read_marker(const Json& m, const std::string& item, RailMarker* m
   if (Status s = get_name(*name, child(item, "name"), &marker->name); !s.ok()) return s;
   const Json* distance = find_field(m, "distance");
   const Json* key = find_field(m, "key");
+  const Json* ratio = find_field(m, "ratio");
+  if (ratio && version_ < 2) {
+    return Status(ErrorCode::kUnsupported, child(item, "ratio"), "a marker's `ratio` needs \"pathrail\": 2");
+  }
   if (distance && key) {
     return Status(ErrorCode::kUnsupported, child(item, "key"), "give either `distance` or `key`, not both");
   }
-  if (!distance && !key) {
-    return Status(ErrorCode::kMissingField, child(item, "distance"), "a marker needs `distance` or `key`");
+  if (ratio && (distance || key)) {
+    return Status(ErrorCode::kUnsupported, child(item, "ratio"), "give one of `distance`, `key` and `ratio`");
+  }
+  if (!distance && !key && !ratio) {
+    return Status(ErrorCode::kMissingField, child(item, "distance"),
+                  version_ < 2 ? "a marker needs `distance` or `key`" : "a marker needs `distance`, `key` or `ratio`");
   }
   if (distance) {
     if (Status s = get_number(*distance, child(item, "distance"), &marker->distance); !s.ok()) return s;
+  } else if (key) {
+    std::size_t k = 0;
+    if (Status s = read_knot_index(*key, child(item, "key"), &k); !s.ok()) return s;
+    marker->key = k;
   } else {
-    const bool integer = key->is_number_unsigned() || (key->is_number_integer() && key->get<std::int64_t>() >= 0);
-    if (!integer && key->is_number()) {
-      return Status(ErrorCode::kWrongType, child(item, "key"), "expected a knot index (an integer >= 0), got " + key->dump());
-    }
-    if (!integer) return wrong_type(child(item, "key"), "a knot index (an integer >= 0)", *key);
-    const std::uint64_t k = key->get<std::uint64_t>();
-    if (k > options_.max_points_per_path) {
-      return Status(ErrorCode::kOutOfRange, child(item, "key"), "knot " + std::to_string(k) + " does not exist");
-    }
-    marker->key = static_cast<std::size_t>(k);
+    double r = 0.0;
+    if (Status s = get_number(*ratio, child(item, "ratio"), &r); !s.ok()) return s;
+    marker->ratio = r;
   }
-  return unknown_fields(m, item, {"name", "distance", "key"});
+  return unknown_fields(m, item, {"name", "distance", "key", "ratio"});
 }
 
 Status Reader::read_rail(const Json& v, const std::string& pointer, RawRail* rail) {
@@ -292,10 +375,10 @@ Status Reader::read_rail(const Json& v, const std::string& pointer, RawRail* rai
     if (Status s = read_orientation(*orientation, child(pointer, "orientation"), &rail->orientation); !s.ok()) return s;
   }
   if (const Json* roll = find_field(v, "roll")) {
-    if (Status s = read_pairs(*roll, child(pointer, "roll"), &rail->roll); !s.ok()) return s;
+    if (Status s = read_keys(*roll, child(pointer, "roll"), &rail->roll, &rail->roll_anchors); !s.ok()) return s;
   }
   if (const Json* scale = find_field(v, "scale")) {
-    if (Status s = read_scale(*scale, child(pointer, "scale"), &rail->scale); !s.ok()) return s;
+    if (Status s = read_keys(*scale, child(pointer, "scale"), &rail->scale, &rail->scale_anchors); !s.ok()) return s;
   }
   if (const Json* camera = find_field(v, "camera")) {
     if (Status s = read_camera(*camera, child(pointer, "camera"), &rail->camera); !s.ok()) return s;

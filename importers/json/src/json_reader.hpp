@@ -96,13 +96,24 @@ class Reader {
   Status read_orientation(const Json& v, const std::string& pointer, RailOrientation* o);
   Status read_look_at(const Json& v, const std::string& pointer, RailOrientation* o);
   Status read_orientation_keys(const Json& v, const std::string& pointer, RailOrientation* o);
-  Status read_scale(const Json& v, const std::string& pointer, std::vector<std::pair<double, glm::dvec3>>* out);
+  /// Roll, scale or yfov keys: [distance, value] pairs and (version 2) objects placed by `key` or
+  /// `ratio`; *anchors is set only when some key is an object (else left empty, as version 1 reads).
+  template <typename Value>
+  Status read_keys(const Json& v, const std::string& pointer, std::vector<std::pair<double, Value>>* out,
+                   std::vector<KeyAnchor>* anchors);
+  template <typename Value>
+  Status read_object_key(const Json& key, const std::string& pointer, std::pair<double, Value>* out, KeyAnchor* anchor);
+  Status read_key_anchor(const Json& key, const std::string& pointer, KeyAnchor* anchor);
+  /// A knot index: an integer >= 0, at most max_points_per_path.
+  Status read_knot_index(const Json& v, const std::string& pointer, std::size_t* out);
   Status read_camera(const Json& v, const std::string& pointer, RailCamera* camera);
   Status read_markers(const Json& v, const std::string& pointer, std::vector<RailMarker>* out);
   Status read_marker(const Json& m, const std::string& item, RailMarker* marker);
   Status read_rail(const Json& v, const std::string& pointer, RawRail* rail);
 
   const JsonReadOptions& options_;
+  /// The file's format version ("pathrail"), read first: version-2 syntax is refused in a version-1 file.
+  int version_ = 1;
 };
 
 }  // namespace pathrail::json_reader

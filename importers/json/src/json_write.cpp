@@ -9,6 +9,8 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -28,10 +30,29 @@ bool same_bits(const glm::dvec3& a, const glm::dvec3& b) {
   return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
 }
 
+// Version 2 features (docs/rail-file.md): keys placed by knot or ratio, markers placed by ratio.
+// Only what is written counts (a camera's keys only with the camera, a marker's ratio only
+// without a key).
+bool needs_version_2(const RawRail& r) {
+  if (uses_path_anchors(r.roll_anchors) || uses_path_anchors(r.scale_anchors)) return true;
+  if (r.has_camera && uses_path_anchors(r.camera.yfov_anchors)) return true;
+  for (const RailMarker& m : r.markers)
+    if (!m.key && m.ratio) return true;
+  return false;
+}
+
+// A file is written as version 1 unless it uses a version-2 feature, so that version-1 readers
+// keep reading what they can.
+int file_version(const RailFile& file) {
+  for (const RawRail& r : file.rails)
+    if (needs_version_2(r)) return 2;
+  return 1;
+}
+
 class Writer {
  public:
   Status file(const RailFile& file, Json* root) {
-    (*root)["pathrail"] = 1;
+    (*root)["pathrail"] = file_version(file);
     Json paths = Json::array();
     for (std::size_t i = 0; i < file.paths.size(); ++i) {
       Json p = Json::object();
@@ -116,6 +137,56 @@ class Writer {
       if (Status s = number(list[i].first, child(child(pointer, i), std::size_t{0}), &a); !s.ok()) return s;
       if (Status s = number(list[i].second, child(child(pointer, i), std::size_t{1}), &b); !s.ok()) return s;
       out->push_back(Json::array({a, b}));
+    }
+    return Status();
+  }
+
+  static Status key_value(double v, const std::string& pointer, Json* out) { return number(v, pointer, out); }
+  static Status key_value(const glm::dvec3& v, const std::string& pointer, Json* out) { return vec(v, 3, pointer, out); }
+
+  // A key at a distance: [distance, value].
+  template <typename Value>
+  static Status pair_key(const std::pair<double, Value>& key, const std::string& pointer, Json* out) {
+    Json d, v;
+    if (Status s = number(key.first, child(pointer, std::size_t{0}), &d); !s.ok()) return s;
+    if (Status s = key_value(key.second, child(pointer, std::size_t{1}), &v); !s.ok()) return s;
+    *out = Json::array({d, v});
+    return Status();
+  }
+
+  // A key at a knot or ratio (version 2): {"key": K, "value": V} or {"ratio": R, "value": V}.
+  template <typename Value>
+  static Status object_key(const Value& value, const KeyAnchor& anchor, const std::string& pointer, Json* out) {
+    *out = Json::object();
+    if (anchor.kind == KeyAnchor::Kind::kKnot) {
+      (*out)["key"] = static_cast<std::uint64_t>(anchor.knot);
+    } else if (Status s = put(out, "ratio", anchor.ratio, pointer); !s.ok()) {
+      return s;
+    }
+    Json v;
+    if (Status s = key_value(value, child(pointer, "value"), &v); !s.ok()) return s;
+    (*out)["value"] = std::move(v);
+    return Status();
+  }
+
+  // Roll, scale or yfov keys, each as its anchor says.
+  template <typename Value>
+  static Status key_list(const std::vector<std::pair<double, Value>>& keys, const std::vector<KeyAnchor>& anchors,
+                         const std::string& pointer, Json* out) {
+    if (!anchors.empty() && anchors.size() != keys.size()) {
+      return Status(ErrorCode::kBadCount, pointer,
+                    "expected " + std::to_string(keys.size()) + " anchors (one per key), got " +
+                        std::to_string(anchors.size()));
+    }
+    *out = Json::array();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const KeyAnchor anchor = anchor_of(anchors, i);
+      Json key;
+      const Status s = anchor.kind == KeyAnchor::Kind::kDistance
+                           ? pair_key(keys[i], child(pointer, i), &key)
+                           : object_key(keys[i].second, anchor, child(pointer, i), &key);
+      if (!s.ok()) return s;
+      out->push_back(std::move(key));
     }
     return Status();
   }
@@ -299,18 +370,12 @@ class Writer {
     if (!orientation_json.empty()) (*out)["orientation"] = std::move(orientation_json);
     if (!r.roll.empty()) {
       Json roll;
-      if (Status s = pair_list(r.roll, child(pointer, "roll"), &roll); !s.ok()) return s;
+      if (Status s = key_list(r.roll, r.roll_anchors, child(pointer, "roll"), &roll); !s.ok()) return s;
       (*out)["roll"] = std::move(roll);
     }
     if (!r.scale.empty()) {
-      Json scale = Json::array();
-      for (std::size_t i = 0; i < r.scale.size(); ++i) {
-        const std::string key_pointer = child(child(pointer, "scale"), i);
-        Json d, v;
-        if (Status s = number(r.scale[i].first, child(key_pointer, std::size_t{0}), &d); !s.ok()) return s;
-        if (Status s = vec(r.scale[i].second, 3, child(key_pointer, std::size_t{1}), &v); !s.ok()) return s;
-        scale.push_back(Json::array({d, v}));
-      }
+      Json scale;
+      if (Status s = key_list(r.scale, r.scale_anchors, child(pointer, "scale"), &scale); !s.ok()) return s;
       (*out)["scale"] = std::move(scale);
     }
     if (r.has_camera) {
@@ -321,13 +386,14 @@ class Writer {
       if (Status s = put(&camera, "zfar", r.camera.zfar, camera_pointer); !s.ok()) return s;
       if (!r.camera.yfov_keys.empty()) {
         Json keys;
-        if (Status s = pair_list(r.camera.yfov_keys, child(camera_pointer, "yfov_keys"), &keys); !s.ok()) return s;
+        const std::string keys_pointer = child(camera_pointer, "yfov_keys");
+        if (Status s = key_list(r.camera.yfov_keys, r.camera.yfov_anchors, keys_pointer, &keys); !s.ok()) return s;
         camera["yfov_keys"] = std::move(keys);
       }
       (*out)["camera"] = std::move(camera);
     }
     if (!r.markers.empty()) {
-      // Markers (extension): a knot marker stays a knot marker (its distance follows the path).
+      // Markers (extension): a knot or ratio marker stays one (its distance follows the path).
       Json markers = Json::array();
       for (std::size_t i = 0; i < r.markers.size(); ++i) {
         const RailMarker& m = r.markers[i];
@@ -336,6 +402,8 @@ class Writer {
         if (Status s = put_string(&marker, "name", m.name, marker_pointer); !s.ok()) return s;
         if (m.key) {
           marker["key"] = static_cast<std::uint64_t>(*m.key);
+        } else if (m.ratio) {
+          if (Status s = put(&marker, "ratio", *m.ratio, marker_pointer); !s.ok()) return s;
         } else if (Status s = put(&marker, "distance", m.distance, marker_pointer); !s.ok()) {
           return s;
         }
