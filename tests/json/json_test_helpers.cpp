@@ -1,5 +1,6 @@
 #include "json_test_helpers.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -53,6 +54,37 @@ struct Diff {
     for (std::size_t i = 0; i < a.size(); ++i) {
       num(where + "[" + std::to_string(i) + "].first", a[i].first, b[i].first);
       num(where + "[" + std::to_string(i) + "].second", a[i].second, b[i].second);
+    }
+  }
+  void value(const std::string& where, double a, double b) { num(where, a, b); }
+  void value(const std::string& where, const glm::dvec3& a, const glm::dvec3& b) { vec(where, a, b); }
+  void anchor(const std::string& where, const KeyAnchor& a, const KeyAnchor& b) {
+    same(where + ".kind", a.kind, b.kind);
+    if (a.kind == KeyAnchor::Kind::kKnot) same(where + ".knot", a.knot, b.knot);
+    if (a.kind == KeyAnchor::Kind::kRatio) num(where + ".ratio", a.ratio, b.ratio);
+  }
+  // Roll, scale or yfov keys with their anchors.
+  template <typename V>
+  void keys(const std::string& where, const std::vector<std::pair<double, V>>& a, const std::vector<KeyAnchor>& aa,
+            const std::vector<std::pair<double, V>>& b, const std::vector<KeyAnchor>& ba) {
+    if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string w = where + "[" + std::to_string(i) + "]";
+      const KeyAnchor x = anchor_of(aa, i), y = anchor_of(ba, i);
+      anchor(w + ".anchor", x, y);
+      if (x.kind == KeyAnchor::Kind::kDistance) num(w + ".first", a[i].first, b[i].first);
+      value(w + ".second", a[i].second, b[i].second);
+    }
+  }
+  void markers(const std::string& where, const std::vector<RailMarker>& a, const std::vector<RailMarker>& b) {
+    if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string w = where + "[" + std::to_string(i) + "]";
+      same(w + ".name", a[i].name, b[i].name);
+      same(w + ".key", a[i].key, b[i].key);
+      same(w + ".ratio.has_value", a[i].ratio.has_value(), b[i].ratio.has_value());
+      if (a[i].ratio && b[i].ratio) num(w + ".ratio", *a[i].ratio, *b[i].ratio);
+      if (!a[i].key && !a[i].ratio) num(w + ".distance", a[i].distance, b[i].distance);
     }
   }
 };
@@ -123,20 +155,14 @@ void compare_rail(Diff& d, const std::string& w, const RawRail& a, const RawRail
     }
   }
   d.same(w + ".orientation.interpolation", oa.interpolation, ob.interpolation);
-  d.pairs(w + ".roll", a.roll, b.roll);
-  if (a.scale.size() != b.scale.size()) {
-    d.note(w + ".scale", "sizes differ");
-  } else {
-    for (std::size_t i = 0; i < a.scale.size(); ++i) {
-      d.num(w + ".scale[" + std::to_string(i) + "].first", a.scale[i].first, b.scale[i].first);
-      d.vec(w + ".scale[" + std::to_string(i) + "].second", a.scale[i].second, b.scale[i].second);
-    }
-  }
+  d.keys(w + ".roll", a.roll, a.roll_anchors, b.roll, b.roll_anchors);
+  d.keys(w + ".scale", a.scale, a.scale_anchors, b.scale, b.scale_anchors);
   d.same(w + ".has_camera", a.has_camera, b.has_camera);
   d.num(w + ".camera.yfov", a.camera.yfov, b.camera.yfov);
   d.num(w + ".camera.znear", a.camera.znear, b.camera.znear);
   d.num(w + ".camera.zfar", a.camera.zfar, b.camera.zfar);
-  d.pairs(w + ".camera.yfov_keys", a.camera.yfov_keys, b.camera.yfov_keys);
+  d.keys(w + ".camera.yfov_keys", a.camera.yfov_keys, a.camera.yfov_anchors, b.camera.yfov_keys, b.camera.yfov_anchors);
+  d.markers(w + ".markers", a.markers, b.markers);
 }
 
 glm::dquat random_unit_quat(Random& rng) {
@@ -164,6 +190,61 @@ std::vector<double> random_distances(Random& rng, double length, int k) {
   if (!d.empty() && uniform_int(rng, 0, 3) == 0) d.back() = length;  // sometimes exactly at the end
   if (d.size() >= 2 && !(d.back() > d[d.size() - 2])) d.pop_back();
   return d;
+}
+
+// Version 2: some keys of a list placed by knot or ratio instead, then the ones that would not
+// land strictly after the previous one dropped (a knot or ratio key's pair distance is 0, as read).
+template <typename V>
+void anchor_some(Random& rng, const BakedPath& path, std::vector<std::pair<double, V>>* keys,
+                 std::vector<KeyAnchor>* anchors) {
+  struct Key {
+    double at;
+    KeyAnchor anchor;
+    V value;
+  };
+  const std::vector<double>& knots = path.cumulative_lengths();
+  const double length = path.length();
+  std::vector<Key> all;
+  for (const auto& k : *keys) {
+    Key key{k.first, KeyAnchor::at_distance(), k.second};
+    const int how = uniform_int(rng, 0, 2);
+    if (how == 1) {
+      key.anchor = KeyAnchor::at_knot(static_cast<std::size_t>(uniform_int(rng, 0, static_cast<int>(knots.size()) - 1)));
+      key.at = knots[key.anchor.knot];
+    } else if (how == 2) {
+      const double r = length > 0.0 && uniform_int(rng, 0, 1) ? k.first / length : uniform(rng, 0.0, 1.0);
+      key.anchor = KeyAnchor::at_ratio(r);
+      key.at = r * length;
+    }
+    all.push_back(key);
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Key& a, const Key& b) { return a.at < b.at; });
+  keys->clear();
+  anchors->clear();
+  double last = 0.0;
+  for (const Key& k : all) {
+    if (!keys->empty() && !(k.at > last)) continue;
+    last = k.at;
+    keys->emplace_back(k.anchor.kind == KeyAnchor::Kind::kDistance ? k.at : 0.0, k.value);
+    anchors->push_back(k.anchor);
+  }
+  if (!uses_path_anchors(*anchors)) anchors->clear();
+}
+
+// Version 2: up to three markers at a distance, a knot or a ratio (none on a zero-length path).
+std::vector<RailMarker> random_markers(Random& rng, const BakedPath& path) {
+  std::vector<RailMarker> markers;
+  if (!(path.length() > 0.0)) return markers;
+  const int count = uniform_int(rng, 0, 3);
+  for (int i = 0; i < count; ++i) {
+    RailMarker m{"m" + std::to_string(i), 0.0, std::nullopt};
+    const int how = uniform_int(rng, 0, 2);
+    if (how == 0) m.distance = uniform(rng, 0.0, path.length());
+    if (how == 1) m.key = static_cast<std::size_t>(uniform_int(rng, 0, static_cast<int>(path.knots().size()) - 1));
+    if (how == 2) m.ratio = uniform(rng, 0.0, 1.0);
+    markers.push_back(m);
+  }
+  return markers;
 }
 
 }  // namespace
@@ -225,8 +306,8 @@ RailFile expect_ok(const std::string& text, ImportReport* report, const JsonRead
   return std::move(r).value();
 }
 
-std::string document(const std::string& paths, const std::string& rails) {
-  return "{\"pathrail\": 1, \"paths\": [" + paths + "], \"rails\": [" + rails + "]}";
+std::string document(const std::string& paths, const std::string& rails, int version) {
+  return "{\"pathrail\": " + std::to_string(version) + ", \"paths\": [" + paths + "], \"rails\": [" + rails + "]}";
 }
 
 std::string line_path(const std::string& name) {
@@ -252,7 +333,7 @@ std::string check_round_trip(const RailFile& file) {
 }
 
 RawRail random_rail(Random& rng, const std::string& name, const std::string& path_name, const BakedPath& path,
-                    const std::string& other_rail) {
+                    const std::string& other_rail, bool anchors) {
   RawRail r;
   r.name = name;
   r.path = path_name;
@@ -356,6 +437,12 @@ RawRail random_rail(Random& rng, const std::string& name, const std::string& pat
     r.camera.znear = uniform(rng, 0.001, 1.0);
     r.camera.zfar = r.camera.znear + uniform(rng, 1.0, 1e5);
     for (double d : random_distances(rng, length, uniform_int(rng, 0, 3))) r.camera.yfov_keys.emplace_back(d, uniform(rng, 0.1, 3.0));
+  }
+  if (anchors) {
+    anchor_some(rng, path, &r.roll, &r.roll_anchors);
+    anchor_some(rng, path, &r.scale, &r.scale_anchors);
+    anchor_some(rng, path, &r.camera.yfov_keys, &r.camera.yfov_anchors);
+    r.markers = random_markers(rng, path);
   }
   return r;
 }

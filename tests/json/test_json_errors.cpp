@@ -40,8 +40,11 @@ TEST_SUITE("JsonErrors") {
 
   TEST_CASE("json: format version") {
     expect_error("{\"paths\": []}", ErrorCode::kMissingField, "/pathrail");
-    expect_error("{\"pathrail\": 2, \"paths\": []}", ErrorCode::kUnsupported, "/pathrail");
+    const Failure three = expect_error("{\"pathrail\": 3, \"paths\": []}", ErrorCode::kUnsupported, "/pathrail");
+    CHECK(three.message() == "unsupported format version 3 (this reader knows versions 1 and 2)");
     expect_error("{\"pathrail\": 0, \"paths\": []}", ErrorCode::kUnsupported, "/pathrail");
+    expect_error("{\"pathrail\": 2.0, \"paths\": []}", ErrorCode::kWrongType, "/pathrail");
+    CHECK(expect_ok("{\"pathrail\": 2, \"paths\": []}").paths.empty());
     expect_error("{\"pathrail\": \"1\", \"paths\": []}", ErrorCode::kWrongType, "/pathrail");
     expect_error("{\"pathrail\": 1.0, \"paths\": []}", ErrorCode::kWrongType, "/pathrail");
     expect_error("{\"pathrail\": 1}", ErrorCode::kMissingField, "/paths");
@@ -248,6 +251,93 @@ TEST_SUITE("JsonErrors") {
                  "/rails/0/camera/yfov_keys/1/0");
     expect_error(rail_on_line(R"("camera": {"yfov_keys": [[0, 0.5], [1, 4]]})"), ErrorCode::kOutOfRange,
                  "/rails/0/camera/yfov_keys/1/1");
+  }
+
+  TEST_CASE("json: a version-1 file may not hold version-2 syntax: object keys, marker ratios") {
+    const Failure roll = expect_error(rail_on_line(R"("roll": [[0, 0.1], {"key": 1, "value": 0.4}])"),
+                                      ErrorCode::kUnsupported, "/rails/0/roll/1");
+    CHECK(roll.message().find("\"pathrail\": 2") != std::string::npos);
+    expect_error(rail_on_line(R"("scale": [{"ratio": 0.5, "value": [1, 1, 1]}])"), ErrorCode::kUnsupported,
+                 "/rails/0/scale/0");
+    expect_error(rail_on_line(R"("camera": {"yfov_keys": [[0, 0.5], {"ratio": 1, "value": 0.7}]})"),
+                 ErrorCode::kUnsupported, "/rails/0/camera/yfov_keys/1");
+    const Failure marker = expect_error(rail_on_line(R"("markers": [{"name": "half", "ratio": 0.5}])"),
+                                        ErrorCode::kUnsupported, "/rails/0/markers/0/ratio");
+    CHECK(marker.message().find("\"pathrail\": 2") != std::string::npos);
+    // Even a malformed object key is refused as version-2 syntax first.
+    expect_error(rail_on_line(R"("roll": [{"value": 0.4}])"), ErrorCode::kUnsupported, "/rails/0/roll/0");
+  }
+
+  TEST_CASE("json: knot and ratio keys (version 2): each bad anchor or value at its pointer") {
+    const auto v2 = [](const std::string& fields) {
+      return document(line_path(), "{\"name\": \"r\", \"path\": \"line\", " + fields + "}", 2);
+    };
+    // The line has knots 0, 1, 2 at distances 0, 5, 10.
+    const RailFile ok = expect_ok(v2(R"("roll": [[1, 0.1], {"key": 1, "value": 0.4}, {"ratio": 0.75, "value": -0.2}])"));
+    REQUIRE(ok.rails[0].roll_anchors.size() == 3);
+    CHECK(ok.rails[0].roll_anchors[0].kind == KeyAnchor::Kind::kDistance);
+    CHECK(ok.rails[0].roll_anchors[1].knot == 1);
+    CHECK(ok.rails[0].roll_anchors[2].ratio == 0.75);
+    CHECK(ok.rails[0].roll[2] == std::pair<double, double>(0.0, -0.2));
+    CHECK(expect_ok(v2(R"("roll": [[1, 0.1], [2, 0.4]])")).rails[0].roll_anchors.empty());  // pairs only: as version 1
+
+    expect_error(v2(R"("roll": [{"key": -1, "value": 0.4}])"), ErrorCode::kWrongType, "/rails/0/roll/0/key");
+    expect_error(v2(R"("roll": [{"key": 1.5, "value": 0.4}])"), ErrorCode::kWrongType, "/rails/0/roll/0/key");
+    expect_error(v2(R"("roll": [{"key": "1", "value": 0.4}])"), ErrorCode::kWrongType, "/rails/0/roll/0/key");
+    expect_error(v2(R"("roll": [{"key": 3, "value": 0.4}])"), ErrorCode::kOutOfRange, "/rails/0/roll/0/key");
+    expect_error(v2(R"("roll": [{"key": 1, "ratio": 0.5, "value": 0.4}])"), ErrorCode::kUnsupported,
+                 "/rails/0/roll/0/ratio");
+    expect_error(v2(R"("roll": [{"distance": 1, "value": 0.4}])"), ErrorCode::kMissingField, "/rails/0/roll/0/key");
+    expect_error(v2(R"("roll": [{"key": 1}])"), ErrorCode::kMissingField, "/rails/0/roll/0/value");
+    expect_error(v2(R"("roll": [{"key": 1, "value": [0.4]}])"), ErrorCode::kWrongType, "/rails/0/roll/0/value");
+    expect_error(v2(R"("roll": [{"ratio": 1.5, "value": 0.4}])"), ErrorCode::kOutOfRange, "/rails/0/roll/0/ratio");
+    expect_error(v2(R"("roll": [{"ratio": -0.5, "value": 0.4}])"), ErrorCode::kOutOfRange, "/rails/0/roll/0/ratio");
+    expect_error(v2(R"("roll": [{"ratio": null, "value": 0.4}])"), ErrorCode::kWrongType, "/rails/0/roll/0/ratio");
+    expect_error(v2(R"("roll": [{"ratio": 1e999, "value": 0.4}])"), ErrorCode::kNotFinite, "/rails/0/roll/0/ratio");
+    expect_error(v2(R"("roll": [[-1, 0.1], {"key": 1, "value": 0.4}])"), ErrorCode::kOutOfRange, "/rails/0/roll/0/0");
+    expect_error(v2(R"("roll": [[1], {"key": 1, "value": 0.4}])"), ErrorCode::kWrongType, "/rails/0/roll/0");
+    expect_error(v2(R"("roll": ["no"])"), ErrorCode::kWrongType, "/rails/0/roll/0");
+    expect_error(v2(R"("scale": [{"key": 0, "value": [1, 1]}])"), ErrorCode::kWrongType, "/rails/0/scale/0/value");
+    expect_error(v2(R"("scale": [{"key": 0, "value": [1, 1, "x"]}])"), ErrorCode::kWrongType, "/rails/0/scale/0/value/2");
+    expect_error(v2(R"("camera": {"yfov_keys": [{"key": 0, "value": 0.5}, {"key": 2, "value": 4}]})"),
+                 ErrorCode::kOutOfRange, "/rails/0/camera/yfov_keys/1/value");
+    expect_error(v2(R"("camera": {"yfov_keys": [{"key": 5, "value": 0.5}]})"), ErrorCode::kOutOfRange,
+                 "/rails/0/camera/yfov_keys/0/key");
+
+    // The order of placed keys needs the path's length: checked when the rails are built.
+    const Failure order = expect_build_error(v2(R"("roll": [{"key": 1, "value": 0.1}, [4, 0.4]])"),
+                                             ErrorCode::kNotIncreasing, "/rails/0/roll/1/0");
+    CHECK(order.message().find("key 1") != std::string::npos);
+    expect_build_error(v2(R"("roll": [[6, 0.1], {"key": 1, "value": 0.4}])"), ErrorCode::kNotIncreasing,
+                       "/rails/0/roll/1/key");
+    expect_build_error(v2(R"("scale": [{"ratio": 0.6, "value": [1, 1, 1]}, {"key": 1, "value": [2, 2, 2]}])"),
+                       ErrorCode::kNotIncreasing, "/rails/0/scale/1/key");
+    expect_build_error(v2(R"("camera": {"yfov_keys": [{"key": 2, "value": 0.5}, {"ratio": 1, "value": 0.6}]})"),
+                       ErrorCode::kNotIncreasing, "/rails/0/camera/yfov_keys/1/ratio");
+    expect_build_error(v2(R"("roll": [{"key": 1, "value": 0.1}, [10.5, 0.4]])"), ErrorCode::kOutOfRange,
+                       "/rails/0/roll/1/0");
+    // Unknown fields of an object key are warnings like any other.
+    ImportReport report;
+    expect_ok(v2(R"("roll": [{"key": 1, "value": 0.4, "ease": "in"}])"), &report);
+    CHECK(report.warnings == std::vector<std::string>{"/rails/0/roll/0/ease: unknown field"});
+  }
+
+  TEST_CASE("json: marker ratio (version 2): one of distance, key and ratio, in [0, 1]") {
+    const auto v2 = [](const std::string& markers) {
+      return document(line_path(), R"({"name": "r", "path": "line", "markers": [)" + markers + "]}", 2);
+    };
+    const RailFile ok = expect_ok(v2(R"({"name": "a", "ratio": 0.25}, {"name": "b", "key": 2}, {"name": "c", "distance": 1})"));
+    CHECK(ok.rails[0].markers[0].ratio == std::optional<double>(0.25));
+    CHECK_FALSE(ok.rails[0].markers[0].key.has_value());
+    CHECK(ok.rails[0].markers[1].key == std::optional<std::size_t>(2));
+    CHECK_FALSE(ok.rails[0].markers[2].ratio.has_value());
+    expect_error(v2(R"({"name": "a", "ratio": 0.25, "key": 1})"), ErrorCode::kUnsupported, "/rails/0/markers/0/ratio");
+    expect_error(v2(R"({"name": "a", "ratio": 0.25, "distance": 1})"), ErrorCode::kUnsupported, "/rails/0/markers/0/ratio");
+    expect_error(v2(R"({"name": "a", "distance": 1, "key": 1})"), ErrorCode::kUnsupported, "/rails/0/markers/0/key");
+    const Failure none = expect_error(v2(R"({"name": "a"})"), ErrorCode::kMissingField, "/rails/0/markers/0/distance");
+    CHECK(none.message().find("ratio") != std::string::npos);
+    expect_error(v2(R"({"name": "a", "ratio": 2})"), ErrorCode::kOutOfRange, "/rails/0/markers/0/ratio");
+    expect_error(v2(R"({"name": "a", "ratio": "half"})"), ErrorCode::kWrongType, "/rails/0/markers/0/ratio");
   }
 
   TEST_CASE("json: camera ranges") {

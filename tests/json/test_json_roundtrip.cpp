@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "json_test_helpers.hpp"
+#include "path_builders.hpp"
 #include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 #include "random_paths.hpp"
 
 using namespace pathrail;
@@ -189,6 +191,129 @@ TEST_SUITE("JsonRoundTrip") {
     for (double v : values) p.points.push_back({v, -v, v * 0.5});
     file.paths.push_back(p);
     check_round_trip(file);
+  }
+
+  TEST_CASE("json: knot and ratio keys and ratio markers are written as version 2, as objects") {
+    RailFile file;
+    RawPath p;
+    p.name = "p";
+    p.kind = PathKind::kLinear;
+    p.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    file.paths.push_back(p);
+    RawRail r;
+    r.name = "r";
+    r.path = "p";
+    r.roll = {{0.5, 0.25}, {0.0, -0.5}};
+    r.roll_anchors = {KeyAnchor::at_distance(), KeyAnchor::at_knot(2)};
+    r.markers = {{"half", 0.0, std::nullopt, 0.5}};
+    file.rails.push_back(r);
+    const std::string text = check_round_trip(file);
+    CHECK(text.rfind("{\n  \"pathrail\": 2,\n", 0) == 0);
+    const std::string expected_roll =
+        "      \"roll\": [\n"
+        "        [0.5, 0.25],\n"
+        "        {\n"
+        "          \"key\": 2,\n"
+        "          \"value\": -0.5\n"
+        "        }\n"
+        "      ],\n";
+    CHECK(text.find(expected_roll) != std::string::npos);
+    CHECK(text.find("\"ratio\": 0.5") != std::string::npos);
+
+    // A ratio key, and the version falls back to 1 once nothing needs version 2.
+    file.rails[0].roll_anchors[1] = KeyAnchor::at_ratio(0.1 + 0.2);
+    CHECK(check_round_trip(file).find("\"ratio\": 0.30000000000000004") != std::string::npos);
+    file.rails[0].markers.clear();
+    file.rails[0].roll_anchors = {KeyAnchor::at_distance(), KeyAnchor::at_distance()};
+    file.rails[0].roll[1].first = 1.5;
+    const std::string v1 = check_round_trip(file);
+    CHECK(v1.rfind("{\n  \"pathrail\": 1,\n", 0) == 0);
+    file.rails[0].roll_anchors.clear();  // all distances, spelled either way: the same bytes
+    CHECK(check_round_trip(file) == v1);
+    // Keys of a camera that is not written do not make the file version 2.
+    file.rails[0].camera.yfov_keys = {{0.0, 1.0}};
+    file.rails[0].camera.yfov_anchors = {KeyAnchor::at_knot(1)};
+    const Result<std::string> no_camera = write_rail_json(file);
+    REQUIRE(no_camera.ok());
+    CHECK(no_camera.value() == v1);
+  }
+
+  TEST_CASE("json: the writer refuses an anchor list that is not one per key, with the pointer") {
+    RailFile file;
+    RawPath p;
+    p.name = "p";
+    p.kind = PathKind::kLinear;
+    p.points = {{0, 0, 0}, {1, 0, 0}};
+    file.paths.push_back(p);
+    RawRail r;
+    r.name = "r";
+    r.path = "p";
+    r.has_camera = true;
+    r.camera.yfov_keys = {{0.0, 1.0}, {1.0, 1.1}};
+    r.camera.yfov_anchors = {KeyAnchor::at_knot(0)};
+    file.rails.push_back(r);
+    const Result<std::string> w = write_rail_json(file);
+    REQUIRE_FALSE(w.ok());
+    CHECK(w.status().code() == ErrorCode::kBadCount);
+    CHECK(w.status().location() == "/rails/0/camera/yfov_keys");
+    file.rails[0].camera.yfov_anchors = {KeyAnchor::at_knot(0), KeyAnchor::at_ratio(std::nan(""))};
+    const Result<std::string> nan = write_rail_json(file);
+    REQUIRE_FALSE(nan.ok());
+    CHECK(nan.status().code() == ErrorCode::kNotFinite);
+    CHECK(nan.status().location() == "/rails/0/camera/yfov_keys/1/ratio");
+  }
+
+  TEST_CASE("json: version-1 files stay version 1: the fixtures and random version-1 rails") {
+    for (const char* name : {"design_example.json", "every_field.json"}) {
+      CAPTURE(name);
+      const std::string text = check_round_trip(expect_ok(fixture_text(name)));
+      CHECK(text.rfind("{\n  \"pathrail\": 1,\n", 0) == 0);
+    }
+    Random rng(0x5EED0003);
+    for (int c = 0; c < property_count(100); ++c) {
+      RawPath path = random_raw_path(rng, PathKind::kCatmullRom, 1, 8);
+      path.name = "p";
+      if (!path.validate().ok()) continue;
+      const BakedPath baked = bake(path);
+      RailFile file;
+      file.paths.push_back(path);
+      file.rails.push_back(random_rail(rng, "a", "p", baked, ""));  // alone: no follow or look-at target
+      CAPTURE(c);
+      CHECK(check_round_trip(file).rfind("{\n  \"pathrail\": 1,\n", 0) == 0);
+    }
+  }
+
+  TEST_CASE("json: random rails with knot and ratio keys and markers (version 2) round-trip bit for bit") {
+    Random rng(0x5EED0002);
+    const int per_kind = property_count(40);
+    const PathKind kinds[] = {PathKind::kCatmullRom, PathKind::kHermite, PathKind::kBezier,
+                              PathKind::kBSpline,    PathKind::kLinear,  PathKind::kStep};
+    int version_2 = 0, valid = 0;
+    for (PathKind kind : kinds) {
+      for (int c = 0; c < per_kind; ++c) {
+        RawPath path = random_raw_path(rng, kind, 1, 8);
+        path.name = "p";
+        if (!path.validate().ok()) continue;
+        const BakedPath baked = bake(path);
+        RailFile file;
+        file.paths.push_back(path);
+        file.rails.push_back(random_rail(rng, "a", "p", baked, "b", /*anchors=*/true));
+        file.rails.push_back(random_rail(rng, "b", "p", baked, "a", /*anchors=*/true));
+        CAPTURE(c);
+        CAPTURE(path_kind_name(kind));
+        const std::string text = check_round_trip(file);
+        if (text.rfind("{\n  \"pathrail\": 2,\n", 0) == 0) ++version_2;
+        // The generator keeps the rails valid for their path: placed keys strictly increasing.
+        for (const RawRail& r : file.rails) {
+          const Status s = validate_rail_against_path(r, baked);
+          INFO(s.to_string());
+          CHECK((r.validate().ok() && s.ok()));
+          valid += s.ok() ? 1 : 0;
+        }
+      }
+    }
+    CHECK(version_2 >= 3 * per_kind);
+    CHECK(valid >= 10 * per_kind);
   }
 
   TEST_CASE("json: random paths of every kind, with random rails, round-trip bit for bit") {
