@@ -1,4 +1,4 @@
-// pathrail::json: the rail file format, version 1 (docs/rail-file.md), read and
+// pathrail::json: the rail file format, versions 1 and 2 (docs/rail-file.md), read and
 // written with nlohmann-json. Reading validates everything but what needs a path baked (each path
 // with RawPath::validate, each rail with RawRail::validate and validate_rail_against_raw_path; the
 // distances within a path's length are checked when the rails are built, build_rail_set, with the
@@ -64,10 +64,12 @@ Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptio
 /// Serializes to rail-file text: 2-space indent, arrays of numbers on one line, doubles in shortest
 /// round-trip form (an integral double prints as "1.0", -0.0 as "-0.0") so they read back
 /// bit-identical. Optional fields are written only when they differ from their defaults, and only
-/// the fields that belong to each path's kind and each rail's modes. Fails with kNotFinite (with
-/// the JSON pointer) on a NaN or infinity instead of writing `null`; with kOutOfRange when a path's
-/// dimensions is not 2 or 3 or a 2D path has a non-zero z; with kWrongType on a name that is not
-/// valid UTF-8. Never throws.
+/// the fields that belong to each path's kind and each rail's modes. The version is 1 unless a
+/// rail uses a version-2 feature (keys placed by knot or ratio, written as objects; a marker's
+/// ratio), then 2. Fails with kNotFinite (with the JSON pointer) on a NaN or infinity instead of
+/// writing `null`; with kOutOfRange when a path's dimensions is not 2 or 3 or a 2D path has a
+/// non-zero z; with kWrongType on a name that is not valid UTF-8; with kBadCount at the list when a
+/// key anchor list is not empty and not one per key. Never throws.
 Result<std::string> write_rail_json(const RailFile& file);
 
 }  // namespace pathrail
