@@ -53,9 +53,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!every_path_builds) return 0;
   // Timings baked at build time may refuse a valid file the same documented ways: a curvature
   // profile whose speed limit is 0 somewhere (kOutOfRange), a follow track over its sample limit.
+  // Keys placed by knot or ratio are put in order only once the length is known (kNotIncreasing).
   if (!set) {
     check(set.status().code() == pathrail::ErrorCode::kOutOfRange ||
-          set.status().code() == pathrail::ErrorCode::kLimitExceeded);
+          set.status().code() == pathrail::ErrorCode::kLimitExceeded ||
+          set.status().code() == pathrail::ErrorCode::kNotIncreasing);
     return 0;
   }
   double extra = 0.0;
