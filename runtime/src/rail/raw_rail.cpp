@@ -147,22 +147,20 @@ Status check_ratio(double ratio, const std::string& location) {
   return Status();
 }
 
-// One key of a list with knot or ratio keys: its anchor's own rules and a finite value. Knots are
-// checked against the path, and the order once the keys are placed on it (rail_check.cpp).
+// One key of a list with knot or ratio keys: its anchor's own rules and a finite value, in the
+// order check_distance_list uses (finiteness, the value, then ranges). Knots are checked against
+// the path, and the order once the keys are placed on it (rail_check.cpp).
 template <typename Value>
 Status check_anchored_key(const std::pair<double, Value>& key, const KeyAnchor& anchor, const char* what,
                           std::size_t i) {
-  if (anchor.kind == KeyAnchor::Kind::kDistance && !std::isfinite(key.first)) {
-    return not_finite(index_location(what, i, 0), "distance");
-  }
-  if (anchor.kind == KeyAnchor::Kind::kRatio) {
-    if (!std::isfinite(anchor.ratio)) return not_finite(index_location(what, i) + "/ratio", "ratio");
-  }
+  const std::string at = index_location(what, i);
+  const bool distance = anchor.kind == KeyAnchor::Kind::kDistance;
+  const bool ratio = anchor.kind == KeyAnchor::Kind::kRatio;
+  if (distance && !std::isfinite(key.first)) return not_finite(at + "/0", "distance");
+  if (ratio && !std::isfinite(anchor.ratio)) return not_finite(at + "/ratio", "ratio");
   if (Status s = check_key_value(key.second, value_location(what, i, anchor)); !s.ok()) return s;
-  if (anchor.kind == KeyAnchor::Kind::kRatio) return check_ratio(anchor.ratio, index_location(what, i) + "/ratio");
-  if (anchor.kind == KeyAnchor::Kind::kDistance && !(key.first >= 0.0)) {
-    return negative_distance(index_location(what, i, 0), key.first);
-  }
+  if (ratio) return check_ratio(anchor.ratio, at + "/ratio");
+  if (distance && !(key.first >= 0.0)) return negative_distance(at + "/0", key.first);
   return Status();
 }
 
