@@ -138,7 +138,40 @@ void BM_build_rails_each_own_path(benchmark::State& state) {
 }
 BENCHMARK(BM_build_rails_each_own_path)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 
-// Bytes: the path and its frame table once, then what each further rail adds.
+// Bytes one rail adds on a shared path, by kind: 4,096 rails of one kind built as a set, less the
+// path and its frame table (a set of one such rail).
+double bytes_per_rail(const std::vector<RawPath>& paths, RawRail (*make)(int)) {
+  constexpr int kCount = 4096;
+  std::vector<RawRail> one{make(0)}, many;
+  for (int i = 0; i < kCount; ++i) many.push_back(make(i));
+  const long long before_one = g_live_bytes;
+  Result<RailSet> base = build_rail_set(paths, one);
+  const long long shared = g_live_bytes - before_one;
+  const long long before = g_live_bytes;
+  Result<RailSet> set = build_rail_set(paths, many);
+  const long long total = g_live_bytes - before;
+  if (!base.ok() || !set.ok()) return -1.0;
+  return static_cast<double>(total - shared) / (kCount - 1);
+}
+
+// Rail 4i + kind of the file, without its roll keys.
+RawRail rail_of_kind(int i, int kind) {
+  RawRail rail = rail_number(4 * i + kind);
+  rail.roll.clear();
+  return rail;
+}
+RawRail plain_rmf(int i) { return rail_of_kind(i, 0); }  // rmf, default up, no keys
+RawRail tangent(int i) { return rail_of_kind(i, 1); }
+RawRail look_at(int i) { return rail_of_kind(i, 2); }
+RawRail rmf_turned(int i) { return rail_of_kind(i, 3); }  // rmf, up +Z: a seed angle
+RawRail rmf_with_roll(int i) {
+  RawRail rail = plain_rmf(i);
+  rail.roll = {{0.0, 0.0}, {100.0, 0.2}};
+  return rail;
+}
+
+// Bytes: the path and its frame table once, then what each further rail adds, by kind and for the
+// mix of the 65,536-rail file.
 void print_bytes_per_rail() {
   const std::vector<RawPath> paths{the_path()};
   const std::vector<RawRail> one = rails_on_path(4);  // the four orientation kinds: path + table
@@ -155,10 +188,17 @@ void print_bytes_per_rail() {
   }
   const std::size_t segments = set->paths()[0]->segment_count();
   const std::size_t frame_bytes = set->rails()[0].frames().table()->memory_bytes();
-  const double per_rail = static_cast<double>(total - shared_bytes) / (kFileRails - 4);
-  std::printf("\n%d rails on one %zu-segment path: path + frame table %lld B once (frame table %zu B), "
-              "%.0f B per rail (sizeof(BakedRail) %zu B + its heap: name, roll keys every fifth rail)\n",
-              kFileRails, segments, shared_bytes, frame_bytes, per_rail, sizeof(BakedRail));
+  std::printf("\n%d rails on one %zu-segment path: path + frame table %lld B once (frame table %zu B); "
+              "sizeof(BakedRail) %zu B\n",
+              kFileRails, segments, shared_bytes, frame_bytes, sizeof(BakedRail));
+  std::printf("bytes per rail (sizeof + heap, names of up to 15 characters):\n");
+  std::printf("  rmf, default up, speed timing, no keys   %6.0f\n", bytes_per_rail(paths, plain_rmf));
+  std::printf("  rmf, another up (its seed angle)         %6.0f\n", bytes_per_rail(paths, rmf_turned));
+  std::printf("  tangent (its up)                         %6.0f\n", bytes_per_rail(paths, tangent));
+  std::printf("  look-at a point                          %6.0f\n", bytes_per_rail(paths, look_at));
+  std::printf("  rmf with two roll keys                   %6.0f\n", bytes_per_rail(paths, rmf_with_roll));
+  std::printf("  the file's mix (the four above in turn, roll keys on every fifth) %6.0f\n",
+              static_cast<double>(total - shared_bytes) / (kFileRails - 4));
 }
 
 // The whole job of `pathrail sample FILE --rail NAME`: read a file of 65,536 rails on one path

@@ -1,8 +1,9 @@
 # rail: orientation modes, channels and timing (profile and follow timings too), sampling contracts
 # (no allocation, 8 threads bit for bit, golden hashes) and batch sampling, markers and the markers
-# crossed between frames. The thread test runs under ThreadSanitizer (make test-tsan).
+# crossed between frames, rails sharing one baked path and frame table, key anchors (knot, ratio). The thread test runs under ThreadSanitizer (make test-tsan).
 find_package(Threads REQUIRED)
 pathrail_add_test(test_rail test_rail_orientation.cpp test_rail_channels.cpp test_rail_contracts.cpp
                   test_rail_profile_timing.cpp test_rail_follow_timing.cpp test_rail_markers.cpp
-                  test_markers_crossed.cpp test_rail_frames_shared.cpp
+                  test_markers_crossed.cpp test_rail_frames_shared.cpp test_rail_sharing.cpp
+                  test_rail_key_anchors.cpp
                   LIBS Threads::Threads)

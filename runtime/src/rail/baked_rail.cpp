@@ -7,7 +7,7 @@
 
 #include "detail/quat_math.hpp"
 #include "detail/vec_math.hpp"
-#include "rail/timing_curves.hpp"
+#include "rail/rail_extras.hpp"
 
 namespace pathrail {
 
@@ -25,7 +25,7 @@ double floor_mod(double x, double period) {
   return r;
 }
 
-const FollowTrack kNoFollowTrack;
+const FollowTrack kNoFollowTrack;  // the track of a rail without follow timing
 
 }  // namespace
 
@@ -39,8 +39,16 @@ const std::shared_ptr<const BakedPath>& BakedRail::empty_path() noexcept {
   return kEmpty;
 }
 
+const detail::RailExtras& BakedRail::extras() const noexcept {
+  static const detail::RailExtras kNoExtras;
+  return extras_ ? *extras_ : kNoExtras;
+}
+
+const MarkerSet& BakedRail::markers() const noexcept { return extras().keys().markers; }
+
 const FollowTrack& BakedRail::follow_track() const noexcept {
-  return timing_curves_ ? timing_curves_->follow : kNoFollowTrack;
+  const auto& follow = extras().timing().follow;
+  return follow ? *follow : kNoFollowTrack;
 }
 
 double BakedRail::wrap_time(double time, double* direction) const noexcept {
@@ -113,25 +121,25 @@ double BakedRail::follow_travel(double time) const noexcept {
   // lap L + L - d back).
   const double T = duration_;
   const double t = time - start_;
-  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return timing_curves_->follow.distance(start_ + wrap_time(time));
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return extras().timing().follow->distance(start_ + wrap_time(time));
   if (!std::isfinite(t)) return t;
   double lap = 0.0, r = 0.0;
   split_period(t, T, &lap, &r);
   const double L = path().length();
   if (wrap_ == WrapMode::kLoop) {
-    const double net = timing_curves_->follow.distance(start_ + T) - timing_curves_->follow.distance(start_);
+    const double net = extras().timing().follow->distance(start_ + T) - extras().timing().follow->distance(start_);
     const double period = L > 0.0 ? L * std::round(net / L) : 0.0;
-    return lap * period + timing_curves_->follow.distance(start_ + r);
+    return lap * period + extras().timing().follow->distance(start_ + r);
   }
   const bool back = std::fmod(lap, 2.0) != 0.0;
-  const double d = std::clamp(timing_curves_->follow.distance(start_ + (back ? T - r : r)), 0.0, L);
+  const double d = std::clamp(extras().timing().follow->distance(start_ + (back ? T - r : r)), 0.0, L);
   return lap * L + (back ? L - d : d);
 }
 
 CrossingQuery BakedRail::crossed_travel(double from, double to, MarkerCrossing* out,
                                         std::size_t capacity) const noexcept {
-  return wrap_ == WrapMode::kPingPong ? markers_.crossed_ping_pong(from, to, out, capacity)
-                                      : markers_.crossed(from, to, out, capacity);
+  return wrap_ == WrapMode::kPingPong ? extras().keys().markers.crossed_ping_pong(from, to, out, capacity)
+                                      : extras().keys().markers.crossed(from, to, out, capacity);
 }
 
 CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept {
@@ -172,23 +180,23 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
       break;
     case TimingMode::kDuration: {
       const double x = duration_ > 0.0 ? tau / duration_ : 0.0;
-      p.distance = L * ease_value(ease_, x);
-      rate = duration_ > 0.0 ? L / duration_ * ease_slope(ease_, x) : 0.0;
+      p.distance = L * ease_value(extras().timing().ease, x);
+      rate = duration_ > 0.0 ? L / duration_ * ease_slope(extras().timing().ease, x) : 0.0;
       break;
     }
     case TimingMode::kDistanceKeys:
-      p.distance = std::clamp(distance_keys_.value(key_offset_ + tau), 0.0, L);
-      rate = distance_keys_.slope(key_offset_ + tau);
+      p.distance = std::clamp(extras().timing().distance_keys.value(extras().timing().key_offset + tau), 0.0, L);
+      rate = extras().timing().distance_keys.slope(extras().timing().key_offset + tau);
       break;
     case TimingMode::kProfile:
-      p.distance = std::min(timing_curves_->profile.distance(tau), L);
-      rate = timing_curves_->profile.speed(tau);
+      p.distance = std::min(extras().timing().profile->distance(tau), L);
+      rate = extras().timing().profile->speed(tau);
       break;
     case TimingMode::kFollow:
       // The track is in rail time; motion time 0 is the target's start. On a closed path the
       // distance is folded onto [0, L) (travel() keeps the unwrapped one).
-      p.distance = std::clamp(timing_curves_->follow.path_distance(start_ + tau), 0.0, L);
-      rate = timing_curves_->follow.speed(start_ + tau);
+      p.distance = std::clamp(extras().timing().follow->path_distance(start_ + tau), 0.0, L);
+      rate = extras().timing().follow->speed(start_ + tau);
       break;
   }
   p.at = cursor ? path().locate_distance(p.distance, &cursor->distance) : path().locate_distance(p.distance);
@@ -199,52 +207,53 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
 }
 
 glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
-  const ForwardAxis axis = orientation_.forward;
+  const ForwardAxis axis = forward_;
+  const detail::RailExtras& x = extras();
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
   const glm::dvec3& position = p.position;
   const glm::dvec3& tangent = p.tangent;
   const bool has_tangent = tangent != glm::dvec3(0.0);
   auto rmf_normal = [&] { return frames_.normal_at(p.at, p.distance, position, tangent); };
-  switch (orientation_.mode) {
+  switch (orientation_mode_) {
     case OrientationMode::kRmf:
       if (has_tangent) q = frame_rotation(tangent, rmf_normal(), axis);
       break;
     case OrientationMode::kTangent:
       if (has_tangent) {
         // Where the tangent is parallel to up, the rotation-minimizing frame's up is used.
-        const glm::dvec3 up = perpendicular_up(tangent, orientation_.up, rmf_normal());
+        const glm::dvec3 up = perpendicular_up(tangent, x.up, rmf_normal());
         q = frame_rotation(tangent, up, axis);
       }
       break;
     case OrientationMode::kLookAt: {
-      const glm::dvec3 aim = (target ? *target : orientation_.target) - position;
+      const glm::dvec3 aim = (target ? *target : x.target) - position;
       const double length = norm(aim);
       // Looking at a point it stands on, the rail looks along its tangent instead.
       glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
       if (forward == glm::dvec3(0.0)) break;
       const glm::dvec3 fallback = has_tangent ? rmf_normal() : glm::dvec3(0, 0, 1);
-      q = frame_rotation(forward, perpendicular_up(forward, orientation_.up, fallback), axis);
+      q = frame_rotation(forward, perpendicular_up(forward, x.up, fallback), axis);
       break;
     }
     case OrientationMode::kKeys: {
       const std::size_t i = p.at.segment;
-      if (rotations_.empty()) break;
-      if (rotations_.size() == 1 || path().segment_count() == 0) {
-        q = rotations_[0];
+      if (x.keys().rotations.empty()) break;
+      if (x.keys().rotations.size() == 1 || path().segment_count() == 0) {
+        q = x.keys().rotations[0];
         break;
       }
-      const glm::dquat& a = rotations_[i];
-      const glm::dquat& b = rotations_[i + 1];
+      const glm::dquat& a = x.keys().rotations[i];
+      const glm::dquat& b = x.keys().rotations[i + 1];
       const double u = p.at.u;
       if (u <= 0.0) q = a;
       else if (u >= 1.0) q = b;
-      else if (squad_inner_.empty()) q = slerp_short(a, b, u);
-      else q = slerp_short(slerp_short(a, b, u), slerp_short(squad_inner_[i], squad_inner_[i + 1], u), 2.0 * u * (1.0 - u));
+      else if (x.keys().squad_inner.empty()) q = slerp_short(a, b, u);
+      else q = slerp_short(slerp_short(a, b, u), slerp_short(x.keys().squad_inner[i], x.keys().squad_inner[i + 1], u), 2.0 * u * (1.0 - u));
       break;
     }
   }
   if (has_roll_) {
-    const double roll = roll_.value(p.distance);
+    const double roll = x.keys().roll.value(p.distance);
     if (roll != 0.0) {
       const glm::dvec3 forward_world = q * forward_axis_vector(axis);
       q = normalized(glm::angleAxis(roll, forward_world) * q);
@@ -313,10 +322,11 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   s.distance = p.distance;
   s.transform.position = p.position;
   s.transform.rotation = orientation(p, target);
-  if (has_scale_) s.transform.scale = scale_.value(p.distance);
-  s.yfov = has_yfov_keys_ ? yfov_.value(p.distance) : camera_.yfov;
-  s.znear = camera_.znear;
-  s.zfar = camera_.zfar;
+  const detail::RailExtras& x = extras();
+  if (has_scale_) s.transform.scale = x.keys().scale.value(p.distance);
+  s.yfov = has_yfov_keys_ ? x.keys().yfov.value(p.distance) : x.yfov_value;
+  s.znear = x.znear;
+  s.zfar = x.zfar;
   if (timing_mode_ == TimingMode::kKeys) {
     if (m.moving) s.velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
   } else {

@@ -181,40 +181,45 @@ RailFrames::RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, co
                        const glm::dvec3& up)
     : table_(std::move(table)) {
   const double up_length = norm(up);
-  up_ = up_length > 0.0 ? up / up_length : glm::dvec3(0, 1, 0);
-  if (!table_ || !table_->has_frames()) return;
+  Seed seed;
+  seed.up = up_length > 0.0 ? up / up_length : glm::dvec3(0, 1, 0);
+  if (!table_ || !table_->has_frames()) {
+    if (seed.up != kFrameTableUp) seed_ = std::make_shared<const Seed>(seed);
+    return;
+  }
   // The rail's first normal, seeded as RotationMinimizingFrames seeds its own.
   const SegmentLocation start{0, 0.0};
   const glm::dvec3 tangent = path.unit_tangent(start);
-  const glm::dvec3 own = perpendicular_up(tangent, up_, glm::dvec3(0, 0, 1));
+  const glm::dvec3 own = perpendicular_up(tangent, seed.up, glm::dvec3(0, 0, 1));
   const glm::dvec3 shared = table_->first_normal();
-  if (own == shared) return;
-  angle_ = std::atan2(dot(cross(shared, own), tangent), dot(shared, own));
-  cos_ = std::cos(angle_);
-  sin_ = std::sin(angle_);
-  turned_ = true;
+  if (own == shared) return;  // the table's normals are the rail's exactly: no seed
+  seed.angle = std::atan2(dot(cross(shared, own), tangent), dot(shared, own));
+  seed.cos = std::cos(seed.angle);
+  seed.sin = std::sin(seed.angle);
   if (table_->loop_mirrored() && path.length() > 0.0) {
     // The rail's own twist, as its own table would measure it: the table's plus twice the turn,
     // wrapped into (-pi, pi] as atan2 gives it.
-    const double own_twist = std::remainder(table_->closing_twist() + 2.0 * angle_, 2.0 * kPi);
-    loop_twist_delta_ = own_twist - table_->closing_twist();
-    length_ = path.length();
+    const double own_twist = std::remainder(table_->closing_twist() + 2.0 * seed.angle, 2.0 * kPi);
+    seed.loop_twist_delta = own_twist - table_->closing_twist();
+    seed.length = path.length();
   }
+  seed_ = std::make_shared<const Seed>(seed);
 }
 
 glm::dvec3 RailFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
                                  const glm::dvec3& tangent) const noexcept {
-  if (!table_ || !table_->has_frames()) return up_;
+  if (!table_ || !table_->has_frames()) return seed_ ? seed_->up : kFrameTableUp;
   bool mirrored = false;
   const glm::dvec3 n = table_->normal_at(at, distance, position, tangent, &mirrored);
-  if (!turned_) return n;
+  if (!seed_) return n;
+  const Seed& seed = *seed_;
   // After an odd number of mirror steps (reversals of the path) the turn about the tangent runs the
   // other way. On a loop whose transport is a mirror, the rail's closing twist also differs from
   // the table's (by the turn's double, wrapped as the twist is), spread by distance as the twist is.
-  double turn_cos = cos_, turn_sin = mirrored ? -sin_ : sin_;
-  if (loop_twist_delta_ != 0.0) {
-    const double fraction = at.segment == 0 && at.u <= 0.0 ? 0.0 : std::clamp(distance / length_, 0.0, 1.0);
-    const double turn = (mirrored ? -angle_ : angle_) + loop_twist_delta_ * fraction;
+  double turn_cos = seed.cos, turn_sin = mirrored ? -seed.sin : seed.sin;
+  if (seed.loop_twist_delta != 0.0) {
+    const double fraction = at.segment == 0 && at.u <= 0.0 ? 0.0 : std::clamp(distance / seed.length, 0.0, 1.0);
+    const double turn = (mirrored ? -seed.angle : seed.angle) + seed.loop_twist_delta * fraction;
     turn_cos = std::cos(turn);
     turn_sin = std::sin(turn);
   }

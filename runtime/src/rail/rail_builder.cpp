@@ -11,7 +11,7 @@
 #include "pathrail/motion/rail_profile.hpp"
 #include "pathrail/rail/key_anchors.hpp"
 #include "pathrail/rail/rail_check.hpp"
-#include "rail/timing_curves.hpp"
+#include "rail/rail_extras.hpp"
 
 namespace pathrail {
 
@@ -21,6 +21,7 @@ using detail::normalized;
 using detail::qdot;
 using detail::quat_exp;
 using detail::quat_log;
+using detail::TimingExtras;
 
 ProfileLimits profile_limits(const RailTiming& timing) {
   ProfileLimits limits;
@@ -51,16 +52,22 @@ class RailBuilderAccess {
     rail.name_ = raw.name;
     rail.timing_mode_ = raw.timing.mode;
     rail.wrap_ = raw.wrap;
-    rail.orientation_ = raw.orientation;
-    if (!(s = bake_timing(raw.timing, follow_target, &rail))) return s;
+    rail.orientation_mode_ = raw.orientation.mode;
+    rail.forward_ = raw.orientation.forward;
+    auto extras = std::make_unique<detail::RailExtras>();
+    if (!(s = bake_timing(raw.timing, follow_target, &rail, extras.get()))) return s;
     if (uses_frames(raw.orientation.mode)) {
       if (!frames) frames = make_frame_table(*rail.path_);
       rail.frames_ = RailFrames(std::move(frames), *rail.path_, raw.orientation.up);
     } else {
-      bake_rotation_keys(raw.orientation, rail.path_->closed(), &rail);
+      bake_rotation_keys(raw.orientation, rail.path_->closed(), extras.get());
     }
-    bake_channels(raw, &rail);
-    if (Status m = bake_markers(raw, &rail); !m.ok()) return m;
+    extras->up = raw.orientation.up;
+    extras->target = raw.orientation.target;
+    bake_channels(raw, &rail, extras.get());
+    if (Status m = bake_markers(raw, *rail.path_, extras.get()); !m.ok()) return m;
+    // A plain rail reads none of the extras: it keeps only its core.
+    if (needs_extras(raw)) rail.extras_ = std::move(extras);
     return rail;
   }
 
@@ -75,7 +82,16 @@ class RailBuilderAccess {
 
  private:
   // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
-  static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail) {
+  // What only some rails have: an ease, distance keys or timing curves, an up or target (tangent,
+  // look-at), rotation keys, key curves, a camera, markers.
+  static bool needs_extras(const RawRail& raw) {
+    const bool plain_timing = raw.timing.mode == TimingMode::kSpeed || raw.timing.mode == TimingMode::kKeys;
+    return !plain_timing || raw.orientation.mode != OrientationMode::kRmf || !raw.roll.empty() || !raw.scale.empty() ||
+           raw.has_camera || !raw.markers.empty();
+  }
+
+  static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail,
+                            detail::RailExtras* x) {
     const BakedPath& path = *rail->path_;
     switch (timing.mode) {
       case TimingMode::kKeys:
@@ -90,35 +106,37 @@ class RailBuilderAccess {
       case TimingMode::kDuration:
         rail->start_ = timing.start;
         rail->duration_ = timing.duration;
-        rail->ease_ = timing.ease;
+        x->timing_to_fill().ease = timing.ease;
         break;
       case TimingMode::kDistanceKeys:
-        rail->key_offset_ = timing.distance_keys.front().first;
-        rail->start_ = rail->key_offset_ + timing.start;
-        rail->duration_ = timing.distance_keys.back().first - rail->key_offset_;
-        rail->distance_keys_ = MonotoneCubic(timing.distance_keys);
+      {
+        TimingExtras& keys = x->timing_to_fill();
+        keys.key_offset = timing.distance_keys.front().first;
+        rail->start_ = keys.key_offset + timing.start;
+        rail->duration_ = timing.distance_keys.back().first - keys.key_offset;
+        keys.distance_keys = MonotoneCubic(timing.distance_keys);
+      }
         break;
-      case TimingMode::kProfile: return bake_profile_timing(timing, rail);
-      case TimingMode::kFollow: return bake_follow_timing(timing, follow_target, rail);
+      case TimingMode::kProfile: return bake_profile_timing(timing, rail, x);
+      case TimingMode::kFollow: return bake_follow_timing(timing, follow_target, rail, x);
     }
     return Status();
   }
 
-  static Status bake_profile_timing(const RailTiming& timing, BakedRail* rail) {
+  static Status bake_profile_timing(const RailTiming& timing, BakedRail* rail, detail::RailExtras* x) {
     // The profile needs the baked path (its length; its curvature for a lateral limit).
     Result<RailProfile> profile = make_rail_profile(profile_limits(timing), *rail->path_);
     if (!profile) return profile.status().with_location_prefix("timing/");
-    auto curves = std::make_unique<detail::TimingCurves>();
-    curves->profile = std::move(profile).value();
     rail->start_ = timing.start;
-    rail->duration_ = curves->profile.duration();
-    rail->timing_curves_ = std::move(curves);
+    rail->duration_ = profile->duration();
+    x->timing_to_fill().profile = std::make_unique<const RailProfile>(std::move(profile).value());
     return Status();
   }
 
   // Extension: an auto-dolly simulated over the target's motion, at the target's times, so the
   // rail moves exactly while its target does.
-  static Status bake_follow_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail) {
+  static Status bake_follow_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail,
+                                   detail::RailExtras* x) {
     if (!follow_target) {
       return Status(ErrorCode::kUnsupported, "timing/target_rail",
                     "follow timing needs the rail it follows: build the rails together (build_rail_set)");
@@ -132,9 +150,7 @@ class RailBuilderAccess {
         *rail->path_, [target](double t) { return target->position_at(t); }, target->start_time(), target->duration(),
         timing.rate, dolly);
     if (!track) return follow_bake_error(track.status());
-    auto curves = std::make_unique<detail::TimingCurves>();
-    curves->follow = std::move(track).value();
-    rail->timing_curves_ = std::move(curves);
+    x->timing_to_fill().follow = std::make_unique<const FollowTrack>(std::move(track).value());
     rail->start_ = target->start_time();
     rail->duration_ = target->duration();
     return Status();
@@ -142,21 +158,25 @@ class RailBuilderAccess {
 
   // Roll, scale and the camera; key distances wrap with the period L on a closed path. Knot and
   // ratio keys are placed on the path first, then curved exactly as distance keys.
-  static void bake_channels(const RawRail& raw, BakedRail* rail) {
+  static void bake_channels(const RawRail& raw, BakedRail* rail, detail::RailExtras* x) {
     const BakedPath& path = *rail->path_;
     const double period = path.closed() ? path.length() : 0.0;
     if (!raw.roll.empty()) {
-      rail->roll_ = KeyCurve<double>(resolve_keys(raw.roll, raw.roll_anchors, path), period);
+      x->keys_to_fill().roll = KeyCurve<double>(resolve_keys(raw.roll, raw.roll_anchors, path), period);
       rail->has_roll_ = true;
     }
     if (!raw.scale.empty()) {
-      rail->scale_ = KeyCurve<glm::dvec3>(resolve_keys(raw.scale, raw.scale_anchors, path), period);
+      x->keys_to_fill().scale = KeyCurve<glm::dvec3>(resolve_keys(raw.scale, raw.scale_anchors, path), period);
       rail->has_scale_ = true;
     }
     rail->has_camera_ = raw.has_camera;
-    rail->camera_ = raw.camera;
+    if (raw.has_camera) {
+      x->yfov_value = raw.camera.yfov;
+      x->znear = raw.camera.znear;
+      x->zfar = raw.camera.zfar;
+    }
     if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
-      rail->yfov_ = KeyCurve<double>(resolve_keys(raw.camera.yfov_keys, raw.camera.yfov_anchors, path), period);
+      x->keys_to_fill().yfov = KeyCurve<double>(resolve_keys(raw.camera.yfov_keys, raw.camera.yfov_anchors, path), period);
       rail->has_yfov_keys_ = true;
     }
   }
@@ -174,8 +194,8 @@ class RailBuilderAccess {
   // Markers by the wrap mode: a loop rail repeats every L (closed semantics even on an open path:
   // its end and start are one instant); ping-pong runs over [0, L] and back (open semantics, so a
   // marker at L fires at the far turn); clamp follows the path.
-  static Status bake_markers(const RawRail& raw, BakedRail* rail) {
-    const BakedPath& path = *rail->path_;
+  static Status bake_markers(const RawRail& raw, const BakedPath& path, detail::RailExtras* x) {
+    if (raw.markers.empty()) return Status();  // none: no keys part for them
     const double length = path.length();
     std::vector<Marker> list;
     list.reserve(raw.markers.size());
@@ -186,12 +206,12 @@ class RailBuilderAccess {
     const bool closed = raw.wrap == WrapMode::kLoop || (raw.wrap == WrapMode::kClamp && path.closed());
     Result<MarkerSet> set = build_markers(length, closed, std::move(list));
     if (!set) return set.status();
-    rail->markers_ = std::move(set).value();
+    x->keys_to_fill().markers = std::move(set).value();
     return Status();
   }
 
-  static void bake_rotation_keys(const RailOrientation& o, bool closed, BakedRail* rail) {
-    std::vector<glm::dquat>& q = rail->rotations_;
+  static void bake_rotation_keys(const RailOrientation& o, bool closed, detail::RailExtras* x) {
+    std::vector<glm::dquat>& q = x->keys_to_fill().rotations;
     for (const glm::dquat& r : o.rotations) q.push_back(normalized(r));
     for (std::size_t i = 1; i < q.size(); ++i)
       if (qdot(q[i - 1], q[i]) < 0.0) q[i] = -q[i];  // neighbours in one hemisphere
@@ -200,7 +220,7 @@ class RailBuilderAccess {
     // the ends of an open path use s = q (so the end segments start and finish with the slerp's
     // rate towards their neighbour), a closed path wraps. C1 in u, i.e. in the global parameter.
     const std::size_t n = q.size();
-    std::vector<glm::dquat>& s = rail->squad_inner_;
+    std::vector<glm::dquat>& s = x->keys_to_fill().squad_inner;
     s.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const bool end = i == 0 || i + 1 == n;

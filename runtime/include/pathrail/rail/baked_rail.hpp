@@ -26,7 +26,7 @@ namespace pathrail {
 
 class FollowTrack;  // motion/auto_dolly.hpp
 namespace detail {
-struct TimingCurves;  // the profile and follow timings a rail owns (rail builder, not installed)
+struct RailExtras;  // what only some rails have (rail/rail_extras.hpp in the sources, not installed)
 }  // namespace detail
 
 /// Everything one sample of a rail gives. Units: seconds, world units, radians.
@@ -61,7 +61,7 @@ class BakedRail {
   bool has_camera() const noexcept { return has_camera_; }
   WrapMode wrap() const noexcept { return wrap_; }
   TimingMode timing_mode() const noexcept { return timing_mode_; }
-  OrientationMode orientation_mode() const noexcept { return orientation_.mode; }
+  OrientationMode orientation_mode() const noexcept { return orientation_mode_; }
   /// When the motion begins, and how long it lasts (seconds): T of the rail file format.
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
@@ -82,7 +82,7 @@ class BakedRail {
   /// distance. The set is closed (repeating every L, L stored as the seam 0) on a loop rail, even
   /// on an open path (its end and start are one instant), and on a clamp rail of a closed path;
   /// open on a ping-pong rail (a marker at L stays there: the far turn).
-  const MarkerSet& markers() const noexcept { return markers_; }
+  const MarkerSet& markers() const noexcept;
   /// Unwrapped travel at `time`, in world units, what the marker queries take: clamp, the distance
   /// along the path; loop, lap * L + distance (laps counted from the start, negative before it);
   /// ping-pong, the phase distance of MarkerSet::crossed_ping_pong (lap * L + distance on the way
@@ -135,34 +135,27 @@ class BakedRail {
   RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
 
   static const std::shared_ptr<const BakedPath>& empty_path() noexcept;
+  const detail::RailExtras& extras() const noexcept;  // *extras_, or the defaults when null
 
-  std::string name_;
+  // What every sample reads, 128 B: rails on one path share the path and the frame table, and the
+  // rest of a rail is only what it has (extras_).
   std::shared_ptr<const BakedPath> path_ = empty_path();
-  TimingMode timing_mode_ = TimingMode::kKeys;
-  WrapMode wrap_ = WrapMode::kClamp;
+  RailFrames frames_;  // the path's shared frame table and this rail's seed (rmf, tangent, look-at)
+  std::string name_;
   double start_ = 0.0;     // motion start time
   double duration_ = 0.0;  // T
-  double speed_ = 0.0;
-  Ease ease_;
-  MonotoneCubic distance_keys_;
-  double key_offset_ = 0.0;  // first distance key time (motion time 0)
-  // kProfile timing (motion time -> distance, rest to rest) and kFollow timing (rail time
-  // start_ + tau -> unwrapped distance): whole-path curves of the motion area, held behind a
-  // pointer so this header does not pull in their machinery. Null for the other timings.
-  std::unique_ptr<const detail::TimingCurves> timing_curves_;
-  int follow_rail_ = -1;     // kFollow timing: index of the followed rail in the set
-  RailOrientation orientation_;
-  int target_rail_ = -1;
-  RailFrames frames_;
-  std::vector<glm::dquat> rotations_;  // keys mode: normalized, one hemisphere
-  std::vector<glm::dquat> squad_inner_;  // keys mode, cubic: Shoemake's inner quadrangle points
-  KeyCurve<double> roll_;
-  KeyCurve<glm::dvec3> scale_;
-  KeyCurve<double> yfov_;
-  bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false;
-  bool has_camera_ = false;
-  RailCamera camera_;
-  MarkerSet markers_;
+  double speed_ = 0.0;     // kSpeed
+  int target_rail_ = -1;   // look-at target_rail: index of the target in the set
+  int follow_rail_ = -1;   // kFollow timing: index of the followed rail in the set
+  TimingMode timing_mode_ = TimingMode::kKeys;
+  WrapMode wrap_ = WrapMode::kClamp;
+  OrientationMode orientation_mode_ = OrientationMode::kRmf;
+  ForwardAxis forward_ = ForwardAxis::kNegZ;
+  bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false, has_camera_ = false;
+  // What only some rails have (an ease, distance keys, profile and follow curves, an up or target,
+  // rotation keys, roll, scale and yfov curves, the camera, markers), held behind a pointer that is
+  // null for a rail with none of it (rmf orientation, speed or keys timing, no keys, no camera).
+  std::unique_ptr<const detail::RailExtras> extras_;
 };
 
 }  // namespace pathrail

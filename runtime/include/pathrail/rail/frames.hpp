@@ -82,7 +82,8 @@ constexpr bool uses_frames(OrientationMode mode) noexcept { return mode != Orien
 /// one constant angle: the angle, at the path's start, from the table's first normal to the rail's.
 /// A rail whose first normal is the table's (every rail with the default up) reads the table as it
 /// is, bit for bit the frames a table of its own would give. A loop's closing twist is the table's
-/// (the same for every seed). Copyable and small: a shared pointer and the angle.
+/// (the same for every seed). Copyable and small: two shared pointers (32 B), the second null for
+/// a rail that reads the table as it is.
 class RailFrames {
  public:
   RailFrames() = default;
@@ -97,15 +98,20 @@ class RailFrames {
   /// The shared table (null when the rail was built without frames).
   const std::shared_ptr<const RotationMinimizingFrames>& table() const noexcept { return table_; }
   /// The constant turn (radians) about the tangent from the table's frames to this rail's.
-  double seed_angle() const noexcept { return angle_; }
+  double seed_angle() const noexcept { return seed_ ? seed_->angle : 0.0; }
 
  private:
+  // What a rail whose frames are not the table's own needs: its up (a path that never moves
+  // returns it) and the turn. Shared, so that copies stay small; null for a rail that reads the
+  // table as it is (and up == kFrameTableUp on a path without frames).
+  struct Seed {
+    glm::dvec3 up{0.0, 1.0, 0.0};  // the rail's up, normalized
+    double angle = 0.0, cos = 1.0, sin = 0.0;
+    double loop_twist_delta = 0.0;  // the rail's closing twist minus the table's (mirrored loops)
+    double length = 0.0;
+  };
   std::shared_ptr<const RotationMinimizingFrames> table_;
-  glm::dvec3 up_{0.0, 1.0, 0.0};  // the rail's up, normalized
-  double angle_ = 0.0, cos_ = 1.0, sin_ = 0.0;
-  double loop_twist_delta_ = 0.0;  // the rail's closing twist minus the table's (mirrored loops)
-  double length_ = 0.0;
-  bool turned_ = false;  // false: the table's normals are the rail's exactly
+  std::shared_ptr<const Seed> seed_;
 };
 
 /// The unit local axis of a ForwardAxis (e.g. kNegZ -> (0, 0, -1)).

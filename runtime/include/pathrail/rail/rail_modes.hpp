@@ -1,13 +1,15 @@
 // The rail enums (timing, wrap, orientation, rotation interpolation, forward axis), shared by the
-// raw rail, the baked rail and the readers, with the names the rail file writes them by.
+// raw rail, the baked rail and the readers, with the names the rail file writes them by. One byte
+// each, so a baked rail holds its four modes in four bytes.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace pathrail {
 
 /// How rail time maps to distance along the path.
-enum class TimingMode {
+enum class TimingMode : std::uint8_t {
   kKeys,          ///< The path's own time (its `times`, or the global parameter without them).
   kSpeed,         ///< distance = speed * (t - start).
   kDuration,      ///< distance = L * ease((t - start) / duration).
@@ -16,13 +18,13 @@ enum class TimingMode {
   kFollow,        ///< Auto-dolly: follows another rail's projection (extension; auto_dolly.hpp).
 };
 
-enum class WrapMode { kClamp, kLoop, kPingPong };
+enum class WrapMode : std::uint8_t { kClamp, kLoop, kPingPong };
 
-enum class OrientationMode { kRmf, kTangent, kLookAt, kKeys };
-enum class RotationInterpolation { kSlerp, kCubic };
+enum class OrientationMode : std::uint8_t { kRmf, kTangent, kLookAt, kKeys };
+enum class RotationInterpolation : std::uint8_t { kSlerp, kCubic };
 
 /// The local axis of the moving object that points along travel.
-enum class ForwardAxis { kNegZ, kPosZ, kNegX, kPosX, kNegY, kPosY };
+enum class ForwardAxis : std::uint8_t { kNegZ, kPosZ, kNegX, kPosX, kNegY, kPosY };
 
 // Rail-file names of the enums: "keys" | "speed" | "duration" | "distance-keys" | "profile" | "follow"; "clamp" | "loop" |
 // "ping-pong"; "rmf" | "tangent" | "look-at" | "keys"; "-z" | "+z" | "-x" | "+x" | "-y" | "+y";
