@@ -6,6 +6,8 @@
 #include <iostream>
 #include <system_error>
 
+#include "pathrail/path/path_builder.hpp"
+
 namespace pathrail::cli {
 
 void usage_error(const std::string& message) { throw CliExit{kExitUsage, message}; }
@@ -233,6 +235,16 @@ RailFile load_rail_file(const std::string& filename) {
     input_error(s.location() == filename ? s.to_string() : filename + ": " + s.to_string());
   }
   return std::move(file).value();
+}
+
+BakedPath bake_file_path(const std::string& filename, const RailFile& file, std::size_t index) {
+  Result<BakedPath> built = build_path(file.paths[index]);
+  if (!built) {
+    const Status& e = built.status();
+    const std::string at = "/paths/" + std::to_string(index);
+    input_error(filename + ": " + Status(e.code(), e.location().empty() ? at : at + "/" + e.location(), e.message()).to_string());
+  }
+  return std::move(built).value();
 }
 
 const RawPath& select_path(const RailFile& file, const std::string& filename, const std::optional<std::string>& name) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pathrail/json.hpp"
+#include "pathrail/path/baked_path.hpp"
 
 namespace pathrail::cli {
 
@@ -96,6 +97,10 @@ void emit(const std::optional<std::string>& output, const std::string& text);
 /// Reads and validates a rail file; any error exits 1 with "FILE: location: message". Warnings go
 /// to stderr as "FILE: warning: ...".
 RailFile load_rail_file(const std::string& filename);
+
+/// Bakes path `index` of the file (the reader bakes none). A bake error (numbers that overflow, the
+/// arc-length table limit) exits 1 located at the path: "FILE: /paths/INDEX/points/3: message".
+BakedPath bake_file_path(const std::string& filename, const RailFile& file, std::size_t index);
 
 /// The path named `name` (or the only one when `name` is empty); bad input when missing or ambiguous.
 const RawPath& select_path(const RailFile& file, const std::string& filename, const std::optional<std::string>& name);

@@ -13,11 +13,7 @@ namespace pathrail::cli {
 namespace {
 RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
   RailFile out;
-  for (const RawPath& raw : file.paths) {
-    Result<BakedPath> path = build_path(raw);
-    if (!path) input_error(filename + ": " + path.status().to_string());
-    out.paths.push_back(to_bezier_path(path.value()));
-  }
+  for (std::size_t i = 0; i < file.paths.size(); ++i) out.paths.push_back(to_bezier_path(bake_file_path(filename, file, i)));
   out.rails = file.rails;
   return out;
 }

@@ -41,10 +41,8 @@ int run_demo(const Argv& argv) {
   RailFile bezier;
   bezier.rails = file.rails;
   std::string report;
-  for (const RawPath& raw : file.paths) {
-    Result<BakedPath> built = build_path(raw);
-    if (!built) input_error(input + ": " + built.status().to_string());
-    const BakedPath& path = built.value();
+  for (std::size_t i = 0; i < file.paths.size(); ++i) {
+    const BakedPath path = bake_file_path(input, file, i);
     bezier.paths.push_back(to_bezier_path(path));
     int worst_c = 2, worst_g = 2;
     for (const JoinContinuity& j : analyze_continuity(path)) {

@@ -69,9 +69,7 @@ int run_eval(const Argv& argv) {
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
   const RawPath& raw = select_path(file, filename, args.value("--path"));
-  Result<BakedPath> built = build_path(raw);
-  if (!built) input_error(filename + ": " + built.status().to_string());
-  const BakedPath& path = built.value();
+  const BakedPath path = bake_file_path(filename, file, static_cast<std::size_t>(&raw - file.paths.data()));
   const double n = static_cast<double>(path.segment_count());
 
   if (variable == "nearest") {

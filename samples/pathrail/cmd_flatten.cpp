@@ -40,9 +40,7 @@ int run_flatten(const Argv& argv) {
   std::vector<RawPath> paths;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     const RawPath& raw = file.paths[i];
-    Result<BakedPath> built = build_path(raw);
-    if (!built) input_error(filename + ": /paths/" + std::to_string(i) + "/" + built.status().to_string());
-    const BakedPath& path = built.value();
+    const BakedPath path = bake_file_path(filename, file, i);
     Result<Polyline> line = flatten_path(path, options);
     if (!line) input_error(filename + ": /paths/" + std::to_string(i) + ": " + line.status().to_string());
     const Polyline& poly = line.value();

@@ -93,7 +93,9 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
                 format_number(baked.duration()).c_str(), format_number(baked.path().length()).c_str());
     for (std::size_t i = 0; i < r.markers.size(); ++i) {
       const RailMarker& m = r.markers[i];
-      const std::string key = m.key ? "key " + std::to_string(*m.key) + ", " : std::string();
+      const std::string key = m.key     ? "key " + std::to_string(*m.key) + ", "
+                              : m.ratio ? "ratio " + format_number(*m.ratio) + ", "
+                                        : std::string();
       std::printf("  marker %zu \"%s\": %sdistance %s\n", i, m.name.c_str(), key.c_str(),
                   format_number(marker_distance(baked, m)).c_str());
     }
@@ -152,6 +154,7 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, c
     for (const RailMarker& m : r.markers) {
       j.begin_object().key("name").value(m.name).key("distance").value(marker_distance(baked, m));
       if (m.key) j.key("key").value(*m.key);
+      if (m.ratio) j.key("ratio").value(*m.ratio);
       j.end_object();
     }
     j.end_array();
@@ -177,10 +180,8 @@ int run_inspect(const Argv& argv) {
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
   std::vector<BuiltPath> built;
-  for (const RawPath& raw : file.paths) {
-    Result<BakedPath> path = build_path(raw);
-    if (!path) input_error(filename + ": " + path.status().to_string());  // validated already
-    BuiltPath b{&raw, std::move(path).value(), {}};
+  for (std::size_t i = 0; i < file.paths.size(); ++i) {
+    BuiltPath b{&file.paths[i], bake_file_path(filename, file, i), {}};
     b.joins = analyze_continuity(b.path, options);
     built.push_back(std::move(b));
   }

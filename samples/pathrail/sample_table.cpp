@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pathrail/rail/key_anchors.hpp"
+
 namespace pathrail::cli {
 
 long long frame_count(const BakedRail& rail, double fps, long long frames, std::optional<double> duration) {
@@ -42,12 +44,7 @@ Table sample_table(const RailSet& set, std::size_t index, double fps, double sta
 }
 
 double marker_distance(const BakedRail& rail, const RailMarker& marker) {
-  const BakedPath& path = rail.path();
-  if (marker.key) {
-    const std::vector<double>& knots = path.cumulative_lengths();
-    return knots[std::min(*marker.key, knots.size() - 1)];
-  }
-  return std::min(marker.distance, path.length());
+  return resolve_marker_distance(marker, rail.path());
 }
 
 std::vector<CrossingRow> crossing_rows(const BakedRail& rail, const RawRail& raw, double fps, double start,

@@ -46,9 +46,7 @@ std::string render_svg(const RailFile& file, const std::string& filename, const 
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     const RawPath& raw = file.paths[i];
     if (path_name && raw.name != *path_name) continue;
-    Result<BakedPath> built = build_path(raw);
-    if (!built) input_error(filename + ": /paths/" + std::to_string(i) + "/" + built.status().to_string());
-    baked.push_back(std::move(built).value());
+    baked.push_back(bake_file_path(filename, file, i));
     raws.push_back(&raw);
   }
   if (path_name && baked.empty()) input_error(filename + ": no path named '" + *path_name + "'");

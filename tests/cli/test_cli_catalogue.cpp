@@ -100,4 +100,20 @@ TEST_SUITE("CliCatalogue") {
     expect_bad(run_cli("sample '" + kDemo + "' --rail camera --frames 3 -o '" + missing + "'"), missing, "");
     CHECK_FALSE(file_exists(missing));
   }
+
+  TEST_CASE("cli catalogue: a path too large to bake is exit 1 located at the path, from every verb that bakes it") {
+    // The reader bakes no path; each verb that does names the path's pointer, as the reader did.
+    const std::string file = write_temp_file("catalogue_huge_path.json", R"({"pathrail": 1, "paths": [
+      {"name": "ok", "kind": "linear", "points": [[0,0,0],[1,0,0]]},
+      {"name": "huge", "kind": "linear", "points": [[0,0,0],[1e200,0,0],[1e200,1e200,0]]}],
+      "rails": [{"name": "r", "path": "huge"}]})");
+    for (const std::string verb : {"sample '" + file + "' --rail r", "inspect '" + file + "'",
+                                   "eval '" + file + "' --path huge --param 0.5", "convert '" + file + "' --to bezier",
+                                   "flatten '" + file + "' --tolerance 0.1"}) {
+      INFO(verb);
+      const CliResult r = run_cli(verb);
+      CHECK(r.exit_code == 1);
+      CHECK(r.err.find(": /paths/1/points/0: ") != std::string::npos);
+    }
+  }
 }

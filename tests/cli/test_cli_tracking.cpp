@@ -281,6 +281,35 @@ TEST_SUITE("CliTracking") {
     CHECK(help.out.find("--crossings") != std::string::npos);
   }
 
+  TEST_CASE("markers by ratio and by knot: inspect names the anchor, crossings report the placed distance") {
+    // A 10-unit line with knots at 0, 4, 10: knot 1 is at 4, ratio 0.25 at 2.5.
+    const std::string path = write_temp_file("tracking_anchored_markers.json", R"({"pathrail": 2, "paths": [
+      {"name": "line", "kind": "linear", "points": [[0, 0, 0], [4, 0, 0], [10, 0, 0]]}], "rails": [
+      {"name": "r", "path": "line", "timing": {"mode": "speed", "speed": 1},
+       "markers": [{"name": "quarter", "ratio": 0.25}, {"name": "knot", "key": 1}]}]})");
+    const CliResult inspect = run_cli("inspect '" + path + "'");
+    REQUIRE(inspect.exit_code == 0);
+    CHECK(inspect.out.find("marker 0 \"quarter\": ratio 0.25, distance 2.5") != std::string::npos);
+    CHECK(inspect.out.find("marker 1 \"knot\": key 1, distance ") != std::string::npos);  // 4 (as integrated)
+    const CliResult json = run_cli("inspect '" + path + "' --json");
+    REQUIRE(json.exit_code == 0);
+    const nlohmann::json markers = nlohmann::json::parse(json.out)["rails"][0]["markers"];
+    CHECK(markers[0]["ratio"] == 0.25);
+    CHECK(markers[0]["distance"] == 2.5);
+    CHECK(markers[1]["key"] == 1);
+    CHECK(std::fabs(markers[1]["distance"].get<double>() - 4.0) <= 1e-12);
+    const CliResult crossings = run_cli("sample '" + path + "' --crossings --fps 1");
+    REQUIRE(crossings.exit_code == 0);
+    std::string header;
+    const auto rows = csv_rows(crossings.out, &header);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0][3] == "quarter");
+    CHECK(number(rows[0][5]) == 2.5);
+    CHECK(number(rows[0][1]) == 3.0);  // the first frame at or after 2.5 s
+    CHECK(rows[1][3] == "knot");
+    CHECK(std::fabs(number(rows[1][5]) - 4.0) <= 1e-12);
+  }
+
   TEST_CASE("eval --nearest gives the global closest point, checked against project() and brute force") {
     // A circle of radius 5 (8 points, closed centripetal Catmull-Rom) and a hairpin.
     std::string circle = R"({"pathrail": 1, "paths": [{"name": "circle", "kind": "catmull-rom", "closed": true, "points": [)";

@@ -53,11 +53,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!every_path_builds) return 0;
   // Timings baked at build time may refuse a valid file the same documented ways: a curvature
   // profile whose speed limit is 0 somewhere (kOutOfRange), a follow track over its sample limit.
-  // Keys placed by knot or ratio are put in order only once the length is known (kNotIncreasing).
+  // The reader bakes no path, so the rules that need the length are the build's: distances beyond
+  // L (kOutOfRange), keys placed by knot or ratio put in order (kNotIncreasing), and markers where
+  // the motion repeats with period 0, a closed path or loop rail of zero length (kUnsupported at
+  // the marker).
   if (!set) {
-    check(set.status().code() == pathrail::ErrorCode::kOutOfRange ||
-          set.status().code() == pathrail::ErrorCode::kLimitExceeded ||
-          set.status().code() == pathrail::ErrorCode::kNotIncreasing);
+    const pathrail::ErrorCode code = set.status().code();
+    const bool zero_period_marker = code == pathrail::ErrorCode::kUnsupported &&
+                                    set.status().location().find("/markers/") != std::string::npos;
+    check(code == pathrail::ErrorCode::kOutOfRange || code == pathrail::ErrorCode::kLimitExceeded ||
+          code == pathrail::ErrorCode::kNotIncreasing || zero_period_marker);
     return 0;
   }
   double extra = 0.0;
