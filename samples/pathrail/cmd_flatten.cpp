@@ -1,6 +1,9 @@
 // pathrail flatten FILE (--tolerance T | --max-length L) [--max-depth D] [--stats] [-o OUT]
+#include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -38,6 +41,7 @@ int run_flatten(const Argv& argv) {
   reject_step_paths(file, filename, "flatten");
 
   std::vector<RawPath> paths;
+  KnotMaps knot_maps;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     const RawPath& raw = file.paths[i];
     const BakedPath path = bake_file_path(filename, file, i);
@@ -53,6 +57,7 @@ int run_flatten(const Argv& argv) {
     out.closed = raw.closed;
     out.dimensions = raw.dimensions;
     const std::size_t count = raw.closed ? poly.points.size() - 1 : poly.points.size();
+    std::vector<std::size_t> vertex_knot(poly.points.size());  // the output knot each vertex became
     if (path.has_times()) {
       // Each vertex at the path time it was taken from, so timing survives flattening.
       for (std::size_t k = 0; k < poly.points.size(); ++k) {
@@ -62,6 +67,7 @@ int run_flatten(const Argv& argv) {
         out.times.push_back(path.time_of(at));
       }
       for (std::size_t k = 0; k < count; ++k) out.points.push_back(poly.points[k]);
+      for (std::size_t k = 0; k < poly.points.size(); ++k) vertex_knot[k] = k;
       bool increasing = true;
       for (std::size_t k = 1; k < out.times.size(); ++k) increasing = increasing && out.times[k] > out.times[k - 1];
       if (!increasing) {
@@ -71,9 +77,12 @@ int run_flatten(const Argv& argv) {
       }
     } else {
       // Without times the vertices are the knots; exact repeats (zero-length pieces) are dropped.
-      for (std::size_t k = 0; k < count; ++k)
+      for (std::size_t k = 0; k < count; ++k) {
         if (out.points.empty() || poly.points[k] != out.points.back()) out.points.push_back(poly.points[k]);
+        vertex_knot[k] = out.points.size() - 1;
+      }
       if (raw.closed && out.points.size() > 1 && out.points.back() == out.points.front()) out.points.pop_back();
+      if (raw.closed) vertex_knot.back() = out.points.size();  // back at the start: the seam knot
       while (out.points.size() < 2) out.points.push_back(out.points.back());
     }
     if (args.has("--stats")) {
@@ -84,9 +93,18 @@ int run_flatten(const Argv& argv) {
         std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform.value().points.size() - (raw.closed ? 1 : 0));
       std::fprintf(stderr, "\n");
     }
+    // Every knot of the path is a vertex of the polyline (each segment's polyline ends at its p3):
+    // where it went, for the rails' keys and markers placed at knots.
+    std::vector<std::size_t>& knots = knot_maps[raw.name];
+    knots.assign(path.segment_count() + 1, 0);
+    for (std::size_t k = 0; k < poly.params.size(); ++k) {
+      const double knot = std::round(poly.params[k]);
+      if (std::fabs(poly.params[k] - knot) <= 1e-9 && knot >= 0.0 && knot < static_cast<double>(knots.size()))
+        knots[static_cast<std::size_t>(knot)] = vertex_knot[k];
+    }
     paths.push_back(std::move(out));
   }
-  const RailFile result = with_surviving_rails(file, std::move(paths), filename, "flatten");
+  const RailFile result = with_surviving_rails(file, std::move(paths), filename, "flatten", &knot_maps);
   Result<std::string> text = write_rail_json(result);
   if (!text) input_error(filename + ": " + text.status().to_string());
   emit(args.value("-o"), text.value());

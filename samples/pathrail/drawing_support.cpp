@@ -17,8 +17,32 @@ void reject_step_paths(const RailFile& file, const std::string& filename, const 
                   "' is a step path: it jumps from key to key, so " + verb + " has no curve to work on");
 }
 
+namespace {
+
+bool has_knot_places(const RawRail& rail) {
+  for (const RailMarker& m : rail.markers)
+    if (m.key) return true;
+  for (const std::vector<KeyAnchor>* list : {&rail.roll_anchors, &rail.scale_anchors, &rail.camera.yfov_anchors})
+    for (const KeyAnchor& a : *list)
+      if (a.kind == KeyAnchor::Kind::kKnot) return true;
+  return false;
+}
+
+// The rail with its knot markers and knot keys moved to the new knots (`knots`: old -> new).
+RawRail with_knots_moved(RawRail rail, const std::vector<std::size_t>& knots) {
+  const auto moved = [&](std::size_t k) { return k < knots.size() ? knots[k] : k; };
+  for (RailMarker& m : rail.markers)
+    if (m.key) m.key = moved(*m.key);
+  for (std::vector<KeyAnchor>* list : {&rail.roll_anchors, &rail.scale_anchors, &rail.camera.yfov_anchors})
+    for (KeyAnchor& a : *list)
+      if (a.kind == KeyAnchor::Kind::kKnot) a.knot = moved(a.knot);
+  return rail;
+}
+
+}  // namespace
+
 RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths, const std::string& filename,
-                              const char* verb) {
+                              const char* verb, const KnotMaps* knot_maps) {
   RailFile out;
   out.paths = std::move(paths);
   std::map<std::string, std::optional<BakedPath>> baked;
@@ -29,8 +53,18 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
   }
   std::vector<bool> keep(input.rails.size(), true);
   std::vector<std::string> reason(input.rails.size());
-  for (std::size_t i = 0; i < input.rails.size(); ++i) {
-    const RawRail& rail = input.rails[i];
+  std::vector<RawRail> rails = input.rails;
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    RawRail& rail = rails[i];
+    if (has_knot_places(rail)) {
+      const auto map = knot_maps ? knot_maps->find(rail.path) : KnotMaps::const_iterator{};
+      if (!knot_maps || map == knot_maps->end()) {
+        keep[i] = false;
+        reason[i] = "its keys or markers are placed at knots, which the " + std::string(verb) + " output does not keep";
+        continue;
+      }
+      rail = with_knots_moved(rail, map->second);
+    }
     const auto found = baked.find(rail.path);
     if (found == baked.end()) {
       keep[i] = false;
@@ -68,7 +102,7 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
     }
   }
   for (std::size_t i = 0; i < input.rails.size(); ++i) {
-    if (keep[i]) out.rails.push_back(input.rails[i]);
+    if (keep[i]) out.rails.push_back(rails[i]);
     else
       std::fprintf(stderr, "%s: warning: /rails/%zu: rail '%s' dropped: %s\n", filename.c_str(), i,
                    input.rails[i].name.c_str(), reason[i].c_str());

@@ -2,6 +2,8 @@
 // linear, keeping only the rails that are still valid on the new paths (warning about the rest).
 #pragma once
 
+#include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,10 +15,15 @@ namespace pathrail::cli {
 /// polyline nor a control polygon of it means anything.
 void reject_step_paths(const RailFile& file, const std::string& filename, const char* verb);
 
+/// Per path name, the knot of the new path each old knot became (old knot i -> knots[i]).
+using KnotMaps = std::map<std::string, std::vector<std::size_t>>;
+
 /// A rail file with `paths` (same order and names as the input) and the input's rails that stay
-/// valid on them (validate_rail_against_path, and a look-at target_rail that is itself kept). Each
-/// dropped rail is one stderr line: "FILE: warning: /rails/I: rail 'NAME' dropped: REASON".
+/// valid on them (validate_rail_against_path, and a look-at target_rail that is itself kept). Keys
+/// and markers placed at knots move to the knots `knot_maps` gives; without a map for the path
+/// (the old knots are not knots of the new path) a rail that has them is dropped. Each dropped rail
+/// is one stderr line: "FILE: warning: /rails/I: rail 'NAME' dropped: REASON".
 RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths, const std::string& filename,
-                              const char* verb);
+                              const char* verb, const KnotMaps* knot_maps = nullptr);
 
 }  // namespace pathrail::cli

@@ -95,6 +95,47 @@ TEST_SUITE("DrawingCli") {
     }
   }
 
+  TEST_CASE("flatten moves keys and markers placed at knots to the knots' vertices; subdivide, which keeps no knot, drops them") {
+    for (const bool closed : {false, true}) {
+      INFO("closed: ", closed);
+      const std::string text = std::string(R"({"pathrail": 2, "paths": [
+        {"name": "p", "kind": "catmull-rom", "closed": )") + (closed ? "true" : "false") + R"(,
+         "points": [[0, 0, 0], [4, 0, 1], [8, 2, 1], [9, 6, 0]]}],
+        "rails": [{"name": "r", "path": "p", "timing": {"mode": "speed", "speed": 1},
+          "roll": [{"key": 1, "value": 0.5}, {"key": 2, "value": -0.5}],
+          "markers": [{"name": "k2", "key": 2}, {"name": "end", "key": )" + (closed ? "4" : "3") + R"(}]}]})";
+      const std::string file = write_temp_file(closed ? "knots_closed.json" : "knots_open.json", text);
+      const RailFile input = read_back(text);
+      Result<BakedPath> before = build_path(input.paths[0]);
+      REQUIRE(before.ok());
+      const CliResult r = run_cli("flatten '" + file + "' --tolerance 0.001");
+      REQUIRE(r.exit_code == 0);
+      const RailFile flat = read_back(r.out);
+      REQUIRE(flat.rails.size() == 1);
+      Result<BakedPath> after = build_path(flat.paths[0]);
+      REQUIRE(after.ok());
+      CHECK(after->knots().size() > before->knots().size());
+      // Each moved knot index is a vertex at the old knot's point.
+      const RawRail& rail = flat.rails[0];
+      REQUIRE(rail.roll_anchors.size() == 2);
+      const std::size_t old_knots[] = {1, 2};
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::size_t k = rail.roll_anchors[i].knot;
+        CHECK(rail.roll_anchors[i].kind == KeyAnchor::Kind::kKnot);
+        CHECK(k > old_knots[i]);
+        const glm::dvec3 was = before->position({old_knots[i], 0.0});
+        const glm::dvec3 is = k < after->segment_count() ? after->position({k, 0.0}) : after->position({k - 1, 1.0});
+        CHECK(glm::length(was - is) <= 1e-12);
+      }
+      REQUIRE(rail.markers.size() == 2);
+      CHECK(*rail.markers[1].key == after->knots().size() - 1);  // the last knot stays the last
+      const CliResult s = run_cli("subdivide '" + file + "' --levels 1");
+      REQUIRE(s.exit_code == 0);
+      CHECK(s.err.find("rail 'r' dropped: its keys or markers are placed at knots") != std::string::npos);
+      CHECK(read_back(s.out).rails.empty());
+    }
+  }
+
   TEST_CASE("subdivide bspline with --limit puts the points on the runtime bspline curve") {
     const std::string file = write_temp_file("bs.json", R"({"pathrail": 1, "paths": [
       {"name": "loop", "kind": "bspline", "closed": true, "points": [[0, 0], [4, 0], [5, 3], [1, 4]]}]})");
