@@ -29,6 +29,7 @@
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/spline.hpp>
 
+#include "bench_flags.hpp"
 #include "fixtures/point_sets.hpp"
 #include "fixtures/quadrature_oracle.hpp"
 #include "kernels.hpp"
@@ -468,15 +469,10 @@ void print_summary() {
   }
 }
 
-bool has_flag(int argc, char** argv, const char* flag) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strncmp(argv[i], flag, std::strlen(flag)) == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  using pathrail_bench::has_flag;
   std::vector<char*> args(argv, argv + argc);
   static char reps[] = "--benchmark_repetitions=9";
   static char interleave[] = "--benchmark_enable_random_interleaving=true";

@@ -17,6 +17,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_flags.hpp"
 #include "fixtures/random.hpp"
 #include "pathrail/json.hpp"
 #include "pathrail/path/path_builder.hpp"
@@ -231,15 +232,10 @@ bool write_big_file(const std::string& name) {
   return write_file_atomic(name, text.value()).ok();
 }
 
-bool has_flag(int argc, char** argv, const char* flag) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strncmp(argv[i], flag, std::strlen(flag)) == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  using pathrail_bench::has_flag;
   // --write-file PATH: only write the 65,536-rail file (for timing `pathrail sample` as a process).
   if (argc == 3 && std::strcmp(argv[1], "--write-file") == 0) return write_big_file(argv[2]) ? 0 : 1;
   std::vector<char*> args(argv, argv + argc);
