@@ -1,6 +1,7 @@
 // pathrail inspect FILE [--json] [--tol T]
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "cli_common.hpp"
@@ -52,7 +53,7 @@ std::string describe_timing(const RailTiming& t) {
 
 struct BuiltPath {
   const RawPath* raw;
-  BakedPath path;
+  std::shared_ptr<const BakedPath> path;
   std::vector<JoinContinuity> joins;
 };
 
@@ -60,7 +61,7 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
   std::printf("%s: %zu path%s, %zu rail%s\n", filename.c_str(), file.paths.size(), file.paths.size() == 1 ? "" : "s",
               file.rails.size(), file.rails.size() == 1 ? "" : "s");
   for (const BuiltPath& b : built) {
-    const BakedPath& p = b.path;
+    const BakedPath& p = *b.path;
     std::printf("\npath \"%s\": %s, %s, %zu segment%s, length %s\n", p.name().c_str(), describe_kind(*b.raw).c_str(),
                 p.closed() ? "closed" : "open", p.segment_count(), p.segment_count() == 1 ? "" : "s",
                 format_number(p.length()).c_str());
@@ -112,7 +113,7 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, c
   JsonOut j;
   j.begin_object().key("paths").begin_array();
   for (const BuiltPath& b : built) {
-    const BakedPath& p = b.path;
+    const BakedPath& p = *b.path;
     j.begin_object();
     j.key("name").value(p.name()).key("kind").value(path_kind_name(p.kind())).key("closed").value(p.closed());
     j.key("segments").value(p.segment_count()).key("length").value(p.length());
@@ -179,14 +180,19 @@ int run_inspect(const Argv& argv) {
   }
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
-  std::vector<BuiltPath> built;
-  for (std::size_t i = 0; i < file.paths.size(); ++i) {
-    BuiltPath b{&file.paths[i], bake_file_path(filename, file, i), {}};
-    b.joins = analyze_continuity(b.path, options);
-    built.push_back(std::move(b));
-  }
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(filename + ": " + set.status().to_string());
+  // The paths the rails use are baked once, in the set; the others here.
+  std::vector<BuiltPath> built;
+  for (std::size_t i = 0; i < file.paths.size(); ++i) {
+    std::shared_ptr<const BakedPath> path;
+    for (const std::shared_ptr<const BakedPath>& used : set->paths())
+      if (used->name() == file.paths[i].name) path = used;
+    if (!path) path = std::make_shared<const BakedPath>(bake_file_path(filename, file, i));
+    BuiltPath b{&file.paths[i], std::move(path), {}};
+    b.joins = analyze_continuity(*b.path, options);
+    built.push_back(std::move(b));
+  }
   if (args.has("--json")) {
     emit(std::nullopt, to_json(file, built, set.value()));
   } else {
