@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pathrail/path/path_builder.hpp"
@@ -242,4 +243,37 @@ TEST_CASE("building a selection builds the rails asked for and what they follow 
   const Result<RailSet> refused = build_rail_set({raw}, rails);
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.status().location() == "/rails/2/roll/1/0");
+}
+
+TEST_CASE("Threads building and sampling rails on one shared path and frame table agree bit for bit") {
+  // The path and its table are immutable once built: threads share them while they build rails on
+  // them (taking references) and sample, with no lock.
+  RawPath raw;
+  raw.name = "track";
+  raw.kind = PathKind::kCatmullRom;
+  raw.closed = true;
+  raw.points = {{0, 0, 0}, {10, 2, 0}, {20, 0, 4}, {30, 3, 1}, {15, -5, 2}};
+  Result<BakedPath> built = build_path(raw);
+  REQUIRE(built.ok());
+  const auto path = std::make_shared<const BakedPath>(std::move(built).value());
+  const auto table = make_frame_table(*path);
+  Random rng(99);
+  std::vector<RawRail> rails;
+  for (int i = 0; i < 32; ++i) rails.push_back(random_rail_on(rng, "r" + std::to_string(i), kModes[i % 3], 0));
+  // One thread's answer: every rail built and sampled in turn.
+  auto run = [&](std::size_t first, std::size_t step, std::vector<glm::dquat>* out) {
+    for (std::size_t i = first; i < rails.size(); i += step) {
+      Result<BakedRail> rail = build_rail(rails[i], path, table);
+      if (!rail.ok()) return;
+      for (int q = 0; q < 50; ++q) (*out)[i * 50 + static_cast<std::size_t>(q)] = rail->sample(q * 0.1).transform.rotation;
+    }
+  };
+  std::vector<glm::dquat> alone(rails.size() * 50), threaded(rails.size() * 50);
+  run(0, 1, &alone);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 4; ++t) threads.emplace_back(run, t, 4, &threaded);
+  for (std::thread& t : threads) t.join();
+  CHECK(alone == threaded);
+  CHECK(path.use_count() == 1);  // every rail gone: only this test holds the path
+  CHECK(table.use_count() == 1);
 }
