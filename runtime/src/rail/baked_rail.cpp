@@ -39,10 +39,15 @@ const std::shared_ptr<const BakedPath>& BakedRail::empty_path() noexcept {
   return kEmpty;
 }
 
-const detail::RailExtras& BakedRail::extras() const noexcept {
-  static const detail::RailExtras kNoExtras;
-  return extras_ ? *extras_ : kNoExtras;
-}
+// What a rail without extras reads: the defaults. At namespace scope rather than function-local,
+// so that reading them costs no initialization guard in the sampler.
+const detail::TimingExtras detail::RailExtras::kNoTiming;
+const detail::KeyExtras detail::RailExtras::kNoKeys;
+namespace {
+const detail::RailExtras kNoExtras;
+}  // namespace
+
+const detail::RailExtras& BakedRail::extras() const noexcept { return extras_ ? *extras_ : kNoExtras; }
 
 const MarkerSet& BakedRail::markers() const noexcept { return extras().keys().markers; }
 
@@ -220,8 +225,10 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) 
       break;
     case OrientationMode::kTangent:
       if (has_tangent) {
-        // Where the tangent is parallel to up, the rotation-minimizing frame's up is used.
-        const glm::dvec3 up = perpendicular_up(tangent, x.up, rmf_normal());
+        // Where the tangent is parallel to up, the rotation-minimizing frame's up is used (and only
+        // there computed).
+        const glm::dvec3 up = has_perpendicular_up(tangent, x.up) ? perpendicular_up(tangent, x.up, x.up)
+                                                                  : perpendicular_up(tangent, x.up, rmf_normal());
         q = frame_rotation(tangent, up, axis);
       }
       break;
@@ -231,7 +238,9 @@ glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) 
       // Looking at a point it stands on, the rail looks along its tangent instead.
       glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
       if (forward == glm::dvec3(0.0)) break;
-      const glm::dvec3 fallback = has_tangent ? rmf_normal() : glm::dvec3(0, 0, 1);
+      // The rotation-minimizing frame's up where `up` is parallel to the aim (computed only there).
+      const glm::dvec3 fallback =
+          has_tangent && !has_perpendicular_up(forward, x.up) ? rmf_normal() : glm::dvec3(0, 0, 1);
       q = frame_rotation(forward, perpendicular_up(forward, x.up, fallback), axis);
       break;
     }

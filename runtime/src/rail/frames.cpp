@@ -71,12 +71,27 @@ glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const g
 
 }  // namespace
 
+namespace {
+
+// `v` made perpendicular to unit `forward` and normalized, into *out; false when (nearly) parallel.
+bool perpendicular_part(const glm::dvec3& forward, const glm::dvec3& v, glm::dvec3* out) noexcept {
+  const glm::dvec3 p = v - dot(v, forward) * forward;
+  const double length = norm(p);
+  if (!(length > 1e-9 * std::max(norm(v), 1e-300))) return false;
+  *out = p / length;
+  return true;
+}
+
+}  // namespace
+
+bool has_perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint) noexcept {
+  glm::dvec3 unused;
+  return perpendicular_part(forward, hint, &unused);
+}
+
 glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, const glm::dvec3& fallback) noexcept {
-  for (const glm::dvec3& candidate : {hint, fallback}) {
-    const glm::dvec3 p = candidate - dot(candidate, forward) * forward;
-    const double length = norm(p);
-    if (length > 1e-9 * std::max(norm(candidate), 1e-300)) return p / length;
-  }
+  glm::dvec3 up;
+  if (perpendicular_part(forward, hint, &up) || perpendicular_part(forward, fallback, &up)) return up;
   // The world axis least aligned with forward.
   const glm::dvec3 a = glm::abs(forward);
   const glm::dvec3 axis = a.x <= a.y && a.x <= a.z ? glm::dvec3(1, 0, 0) : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
@@ -209,9 +224,10 @@ RailFrames::RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, co
 glm::dvec3 RailFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
                                  const glm::dvec3& tangent) const noexcept {
   if (!table_ || !table_->has_frames()) return seed_ ? seed_->up : kFrameTableUp;
+  // The table's normals are the rail's: no turn, so whether the transport mirrored does not matter.
+  if (!seed_) return table_->normal_at(at, distance, position, tangent);
   bool mirrored = false;
   const glm::dvec3 n = table_->normal_at(at, distance, position, tangent, &mirrored);
-  if (!seed_) return n;
   const Seed& seed = *seed_;
   // After an odd number of mirror steps (reversals of the path) the turn about the tangent runs the
   // other way. On a loop whose transport is a mirror, the rail's closing twist also differs from

@@ -50,14 +50,11 @@ struct RailExtras {
   std::unique_ptr<TimingExtras> timing_part;
   std::unique_ptr<KeyExtras> key_part;
 
-  const TimingExtras& timing() const noexcept {
-    static const TimingExtras kNone;
-    return timing_part ? *timing_part : kNone;
-  }
-  const KeyExtras& keys() const noexcept {
-    static const KeyExtras kNone;
-    return key_part ? *key_part : kNone;
-  }
+  // The parts, or empty ones when null (namespace-scope objects, so that a sample pays no guard).
+  const TimingExtras& timing() const noexcept { return timing_part ? *timing_part : kNoTiming; }
+  const KeyExtras& keys() const noexcept { return key_part ? *key_part : kNoKeys; }
+  static const TimingExtras kNoTiming;
+  static const KeyExtras kNoKeys;
   // The builder's: the part, made on first use.
   TimingExtras& timing_to_fill() {
     if (!timing_part) timing_part = std::make_unique<TimingExtras>();

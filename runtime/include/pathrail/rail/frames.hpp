@@ -126,5 +126,8 @@ glm::dquat frame_rotation(const glm::dvec3& forward, const glm::dvec3& up, Forwa
 /// `hint` made perpendicular to unit `forward` and normalized; when they are (nearly) parallel,
 /// `fallback` made so, and failing that any unit perpendicular. Never NaN.
 glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, const glm::dvec3& fallback) noexcept;
+/// Whether perpendicular_up(forward, hint, ...) takes `hint` (it is not parallel to `forward`), so
+/// that a caller can skip computing a fallback it would not use.
+bool has_perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint) noexcept;
 
 }  // namespace pathrail
