@@ -14,6 +14,7 @@
 #include "kernels.hpp"
 #include "pathrail/path/batch_eval.hpp"
 #include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_builder.hpp"
 
 using namespace pathrail;
 using namespace pathrail_bench;
@@ -72,6 +73,28 @@ __attribute__((noinline)) void uniform_exact(const BakedPath& path) {
     g_ring[k & (kRing - 1)] = path.position(path.locate_distance_exact(static_cast<double>(k) * step));
 }
 
+// A full rail sample (position, rotation, velocity, angular velocity) at frame times with a
+// cursor, on a rail of `mode` with speed timing along the fixture's path.
+__attribute__((noinline)) void rail_seq(const BakedRail& rail) {
+  RailCursor cursor;
+  const double step = rail.duration() / static_cast<double>(kSamples);
+  for (std::size_t k = 0; k < kSamples; ++k)
+    g_ring[k & (kRing - 1)] = rail.sample(static_cast<double>(k) * step, &cursor).transform.position;
+}
+
+BakedRail rail_on(const Fixture& f, OrientationMode mode) {
+  RawRail raw;
+  raw.name = "r";
+  raw.path = f.raw.name;
+  raw.timing.mode = TimingMode::kSpeed;
+  raw.timing.speed = 10.0;
+  raw.orientation.mode = mode;
+  raw.orientation.has_target = mode == OrientationMode::kLookAt;
+  Result<BakedRail> rail = build_rail(raw, f.raw);
+  if (!rail.ok()) std::printf("rail build failed: %s\n", rail.status().to_string().c_str());
+  return std::move(rail).value();
+}
+
 }  // namespace
 
 int main() {
@@ -106,6 +129,9 @@ int main() {
     measure("uniform-seq/" + f.name, kSamples, 1, [&] { uniform_seq(path); });
     measure("uniform-rand/" + f.name, kSamples, 1, [&] { uniform_rand(path, distances); });
     measure("exact/" + f.name, kExactSamples, 1, [&] { uniform_exact(path); });
+    const BakedRail rmf = rail_on(f, OrientationMode::kRmf), look_at = rail_on(f, OrientationMode::kLookAt);
+    measure("rail-rmf-seq/" + f.name, kSamples, 1, [&] { rail_seq(rmf); });
+    measure("rail-look-at-seq/" + f.name, kSamples, 1, [&] { rail_seq(look_at); });
     // No warm-up: building the fixture already ran every instruction of the build once.
     measure(
         "build/" + f.name, path.segment_count(), 1,
