@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 #include "detail/quat_math.hpp"
@@ -81,7 +82,6 @@ class RailBuilderAccess {
   }
 
  private:
-  // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
   // What only some rails have: an ease, distance keys or timing curves, an up or target (tangent,
   // look-at), rotation keys, key curves, a camera, markers.
   static bool needs_extras(const RawRail& raw) {
@@ -90,6 +90,7 @@ class RailBuilderAccess {
            raw.has_camera || !raw.markers.empty();
   }
 
+  // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
   static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail,
                             detail::RailExtras* x) {
     const BakedPath& path = *rail->path_;
@@ -257,32 +258,49 @@ Result<BakedRail> build_rail(const RawRail& rail, std::shared_ptr<const BakedPat
 
 namespace {
 
-// Index of the first rail named `name`, or -1.
-int find_rail(const std::vector<RawRail>& rails, const std::string& name) {
-  for (std::size_t j = 0; j < rails.size(); ++j)
-    if (rails[j].name == name) return static_cast<int>(j);
-  return -1;
+// The first rail of each name, so that resolving every rail's targets stays linear in the rails.
+class RailNames {
+ public:
+  explicit RailNames(const std::vector<RawRail>& rails) {
+    index_.reserve(rails.size());
+    for (std::size_t j = 0; j < rails.size(); ++j) index_.emplace(rails[j].name, j);  // keeps the first
+  }
+  // Index of the first rail named `name`, or -1.
+  int find(const std::string& name) const {
+    const auto it = index_.find(name);
+    return it == index_.end() ? -1 : static_cast<int>(it->second);
+  }
+
+ private:
+  std::unordered_map<std::string, std::size_t> index_;
+};
+
+// The rail a rail follows (follow timing) or looks at (look-at a target rail): -1 when none.
+int followed_rail(const RawRail& rail, const RailNames& names) {
+  return rail.timing.mode == TimingMode::kFollow ? names.find(rail.timing.target_rail) : -1;
+}
+int looked_at_rail(const RawRail& rail, const RailNames& names) {
+  const std::string& target = rail.orientation.target_rail;
+  return rail.orientation.mode == OrientationMode::kLookAt && !target.empty() ? names.find(target) : -1;
 }
 
 // Marks the rails `wanted` and, transitively, the rails they follow and look at (a missing one is
 // reported later, where the full build reports it).
-std::vector<bool> needed_rails(const std::vector<RawRail>& rails, const std::vector<std::size_t>& wanted) {
+std::vector<bool> needed_rails(const std::vector<RawRail>& rails, const RailNames& names,
+                               const std::vector<std::size_t>& wanted) {
   std::vector<bool> needed(rails.size(), false);
   std::vector<std::size_t> todo;
-  for (const std::size_t i : wanted)
-    if (i < rails.size() && !needed[i]) needed[i] = true, todo.push_back(i);
+  const auto need = [&](int j) {
+    if (j < 0 || needed[static_cast<std::size_t>(j)]) return;
+    needed[static_cast<std::size_t>(j)] = true;
+    todo.push_back(static_cast<std::size_t>(j));
+  };
+  for (const std::size_t i : wanted) need(static_cast<int>(i));
   while (!todo.empty()) {
     const RawRail& rail = rails[todo.back()];
     todo.pop_back();
-    for (const std::string* name : {&rail.timing.target_rail, &rail.orientation.target_rail}) {
-      const bool used = name == &rail.timing.target_rail ? rail.timing.mode == TimingMode::kFollow
-                                                         : rail.orientation.mode == OrientationMode::kLookAt;
-      const int j = used && !name->empty() ? find_rail(rails, *name) : -1;
-      if (j >= 0 && !needed[static_cast<std::size_t>(j)]) {
-        needed[static_cast<std::size_t>(j)] = true;
-        todo.push_back(static_cast<std::size_t>(j));
-      }
-    }
+    need(followed_rail(rail, names));
+    need(looked_at_rail(rail, names));
   }
   return needed;
 }
@@ -292,14 +310,15 @@ std::vector<bool> needed_rails(const std::vector<RawRail>& rails, const std::vec
 class PathCache {
  public:
   PathCache(const std::vector<RawPath>& paths, const BuildOptions& options)
-      : paths_(paths), options_(options), baked_(paths.size()), frames_(paths.size()) {}
+      : paths_(paths), options_(options), baked_(paths.size()), frames_(paths.size()) {
+    for (std::size_t k = 0; k < paths.size(); ++k) index_[paths[k].name] = k;  // the last of a repeated name
+  }
 
   // The rail's path: /rails/I/path when none has its name, /paths/J/... when it does not build.
   Status get(const RawRail& rail, const std::string& prefix, std::size_t* index) {
-    std::size_t j = paths_.size();
-    for (std::size_t k = 0; k < paths_.size(); ++k)
-      if (paths_[k].name == rail.path) j = k;  // the last of a repeated name, as always
-    if (j == paths_.size()) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rail.path + "'");
+    const auto found = index_.find(rail.path);
+    if (found == index_.end()) return Status(ErrorCode::kUnresolvedName, prefix + "path", "no path named '" + rail.path + "'");
+    const std::size_t j = found->second;
     if (!baked_[j]) {
       const std::string path_prefix = "/paths/" + std::to_string(j) + "/";
       if (Status s = paths_[j].validate(); !s) return s.with_location_prefix(path_prefix);
@@ -329,10 +348,11 @@ class PathCache {
   const BuildOptions& options_;
   std::vector<std::shared_ptr<const BakedPath>> baked_;
   std::vector<std::shared_ptr<const RotationMinimizingFrames>> frames_;
+  std::unordered_map<std::string, std::size_t> index_;
 };
 
 Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
-                               const std::vector<bool>& needed, const BuildOptions& options) {
+                               const RailNames& names, const std::vector<bool>& needed, const BuildOptions& options) {
   // Follow rails after the rails they follow; built into file order.
   std::vector<std::size_t> order;
   if (Status s = order_follow_rails(rails, &order); !s.ok()) return s;
@@ -351,7 +371,7 @@ Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vec
     const std::string prefix = "/rails/" + std::to_string(i) + "/";
     std::size_t j = 0;
     if (Status s = cache.get(rails[i], prefix, &j); !s) return s;
-    const int follow = rails[i].timing.mode == TimingMode::kFollow ? find_rail(rails, rails[i].timing.target_rail) : -1;
+    const int follow = followed_rail(rails[i], names);
     const BakedRail* follow_rail = follow >= 0 ? &built[static_cast<std::size_t>(slot[static_cast<std::size_t>(follow)])] : nullptr;
     Result<BakedRail> rail = RailBuilderAccess::build(rails[i], cache.path(j), cache.frames(j), follow_rail);
     if (!rail) return rail.status().with_location_prefix(prefix);
@@ -364,7 +384,7 @@ Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vec
     const RawRail& raw = rails[file_indices[k]];
     const std::string& target = raw.orientation.target_rail;
     if (raw.orientation.mode != OrientationMode::kLookAt || target.empty()) continue;
-    const int index = find_rail(rails, target);
+    const int index = names.find(target);
     if (index < 0 || static_cast<std::size_t>(index) == file_indices[k])
       return Status(ErrorCode::kUnresolvedName, "/rails/" + std::to_string(file_indices[k]) + "/orientation/target_rail",
                     "no other rail named '" + target + "'");
@@ -379,7 +399,7 @@ Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vec
 
 Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
                                const BuildOptions& options) {
-  return build_selected(paths, rails, std::vector<bool>(rails.size(), true), options);
+  return build_selected(paths, rails, RailNames(rails), std::vector<bool>(rails.size(), true), options);
 }
 
 Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
@@ -389,7 +409,8 @@ Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vec
       return Status(ErrorCode::kOutOfRange, "rails/" + std::to_string(k),
                     "rail index " + std::to_string(wanted[k]) + " is out of range (" + std::to_string(rails.size()) +
                         " rails)");
-  return build_selected(paths, rails, needed_rails(rails, wanted), options);
+  const RailNames names(rails);
+  return build_selected(paths, rails, names, needed_rails(rails, names, wanted), options);
 }
 
 }  // namespace pathrail

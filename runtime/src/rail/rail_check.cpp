@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -211,16 +212,20 @@ Status order_follow_rails(const std::vector<RawRail>& rails, std::vector<std::si
   enum class Mark { kNew, kWalking, kPlaced };
   std::vector<Mark> mark(n, Mark::kNew);
   auto location = [](std::size_t i) { return "/rails/" + std::to_string(i) + "/timing/target_rail"; };
+  // The first rail of each name (a linear pass, not a search per follow rail).
+  std::unordered_map<std::string, std::size_t> first_named;
+  first_named.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) first_named.emplace(rails[j].name, j);
   auto target_of = [&](std::size_t i, std::size_t* target) -> Status {
     const std::string& name = rails[i].timing.target_rail;
     if (name.empty()) return Status(ErrorCode::kMissingField, location(i), "follow timing needs `target_rail`");
-    for (std::size_t j = 0; j < n; ++j) {
-      if (rails[j].name != name) continue;
-      if (j == i) return Status(ErrorCode::kUnresolvedName, location(i), "rail \"" + name + "\" cannot follow itself");
-      *target = j;
-      return Status();
-    }
-    return Status(ErrorCode::kUnresolvedName, location(i), "no rail named \"" + name + "\" to follow");
+    const auto found = first_named.find(name);
+    if (found == first_named.end())
+      return Status(ErrorCode::kUnresolvedName, location(i), "no rail named \"" + name + "\" to follow");
+    if (found->second == i)
+      return Status(ErrorCode::kUnresolvedName, location(i), "rail \"" + name + "\" cannot follow itself");
+    *target = found->second;
+    return Status();
   };
   order->clear();
   order->reserve(n);
