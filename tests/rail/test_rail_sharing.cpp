@@ -61,6 +61,23 @@ double rotation_gap(const glm::dquat& a, const glm::dquat& b) {
   return std::sqrt(std::fmin(glm::dot(d, d), glm::dot(s, s)));
 }
 
+// The rotation as rails computed it with frames seeded by their own up (no roll keys here): rmf
+// the frame itself, tangent and look-at the frame's up as their fallback where `up` is parallel.
+glm::dquat pre_sharing_rotation(const RailOrientation& o, const RotationMinimizingFrames& own, SegmentLocation at,
+                                double distance, const glm::dvec3& position, const glm::dvec3& tangent) {
+  const glm::dvec3 normal = own.normal_at(at, distance, position, tangent);
+  switch (o.mode) {
+    case OrientationMode::kRmf: return frame_rotation(tangent, normal, o.forward);
+    case OrientationMode::kTangent: return frame_rotation(tangent, perpendicular_up(tangent, o.up, normal), o.forward);
+    default: {
+      const glm::dvec3 aim = o.target - position;
+      const double length = glm::length(aim);
+      const glm::dvec3 forward = length > 1e-12 * std::fmax(1.0, glm::length(position)) ? aim / length : tangent;
+      return frame_rotation(forward, perpendicular_up(forward, o.up, normal), o.forward);
+    }
+  }
+}
+
 const OrientationMode kModes[] = {OrientationMode::kRmf, OrientationMode::kTangent, OrientationMode::kLookAt,
                                   OrientationMode::kKeys};
 
@@ -141,12 +158,11 @@ TEST_CASE("rails built on a shared path sample as rails baked alone, and within 
         const RailSample a = shared.sample(t), b = alone->sample(t);
         CHECK(a.transform.rotation == b.transform.rotation);
         CHECK(a.transform.position == b.transform.position);
-        if (rails[i].orientation.mode != OrientationMode::kRmf) continue;
+        if (rails[i].orientation.mode == OrientationMode::kKeys) continue;  // no frames: equal above
         const SegmentLocation at = path.locate_distance(a.distance);
         const glm::dvec3 position = path.position(at), tangent = path.unit_tangent(at);
         if (tangent == glm::dvec3(0.0)) continue;
-        const glm::dquat expected =
-            frame_rotation(tangent, own.normal_at(at, a.distance, position, tangent), rails[i].orientation.forward);
+        const glm::dquat expected = pre_sharing_rotation(rails[i].orientation, own, at, a.distance, position, tangent);
         const double gap = rotation_gap(a.transform.rotation, expected);
         worst = std::fmax(worst, gap);
         CHECK(gap <= 1e-12);
@@ -154,8 +170,48 @@ TEST_CASE("rails built on a shared path sample as rails baked alone, and within 
       }
     }
   }
-  CHECK(compared == 120 * 2 * 41);
+  CHECK(compared == 120 * 6 * 41);
   MESSAGE("largest rotation difference from frames seeded by the rail's own up: ", worst);
+}
+
+TEST_CASE("where up is parallel to the direction, tangent and look-at rails take the shared frames' up as their own frames gave it") {
+  // A path that climbs straight along +Y, then turns: with up +Y (and -Y) the tangent is parallel
+  // to up on the climb, so the rotation-minimizing frame's up is used there.
+  RawPath raw;
+  raw.name = "track";
+  raw.kind = PathKind::kLinear;
+  raw.points = {{0, 0, 0}, {0, 10, 0}, {5, 10, 3}};
+  Result<BakedPath> built = build_path(raw);
+  REQUIRE(built.ok());
+  const auto path = std::make_shared<const BakedPath>(std::move(built).value());
+  const auto table = make_frame_table(*path);
+  for (const glm::dvec3 up : {glm::dvec3(0, 1, 0), glm::dvec3(0, -2, 0)}) {
+    for (const OrientationMode mode : {OrientationMode::kTangent, OrientationMode::kLookAt}) {
+      RawRail rail;
+      rail.name = "r";
+      rail.path = "track";
+      rail.timing.mode = TimingMode::kDuration;
+      rail.timing.duration = 2.0;
+      rail.orientation.mode = mode;
+      rail.orientation.up = up;
+      rail.orientation.has_target = mode == OrientationMode::kLookAt;
+      rail.orientation.target = {0, 20, 0};  // straight above the climb: the aim is parallel to up too
+      Result<BakedRail> baked = build_rail(rail, path, table);
+      REQUIRE(baked.ok());
+      const RotationMinimizingFrames own(*path, up);
+      int fallbacks = 0;
+      for (int q = 0; q <= 20; ++q) {
+        const RailSample s = baked->sample(q * 0.1);
+        const SegmentLocation at = path->locate_distance(s.distance);
+        const glm::dvec3 position = path->position(at), tangent = path->unit_tangent(at);
+        const glm::dquat expected = pre_sharing_rotation(rail.orientation, own, at, s.distance, position, tangent);
+        CHECK(rotation_gap(s.transform.rotation, expected) <= 1e-12);
+        const glm::dvec3 direction = mode == OrientationMode::kTangent ? tangent : glm::normalize(rail.orientation.target - position);
+        fallbacks += !has_perpendicular_up(direction, up);
+      }
+      CHECK(fallbacks >= 5);  // the climb is sampled
+    }
+  }
 }
 
 TEST_CASE("build_rail on a shared path and frame table: no copy, no second table; a null path is refused") {
