@@ -29,6 +29,9 @@ const FollowTrack kNoFollowTrack;  // the track of a rail without follow timing
 
 }  // namespace
 
+// The core a rail on a shared path costs (bench/README.md lists its bytes); the rest is extras_.
+static_assert(sizeof(void*) != 8 || sizeof(BakedRail) <= 128, "a baked rail's core grew past 128 bytes");
+
 BakedRail::BakedRail() noexcept = default;
 BakedRail::BakedRail(BakedRail&&) noexcept = default;
 BakedRail& BakedRail::operator=(BakedRail&&) noexcept = default;
