@@ -55,6 +55,13 @@ RawRail random_rail_on(Random& rng, const std::string& name, OrientationMode mod
   return rail;
 }
 
+// The path baked once, to be shared.
+std::shared_ptr<const BakedPath> shared_bake(const RawPath& raw) {
+  Result<BakedPath> built = build_path(raw);
+  REQUIRE(built.ok());
+  return std::make_shared<const BakedPath>(std::move(built).value());
+}
+
 // The distance between two rotations as quaternions, q and -q being one rotation.
 double rotation_gap(const glm::dquat& a, const glm::dquat& b) {
   const glm::dquat d = a - b, s = a + b;
@@ -181,9 +188,7 @@ TEST_CASE("where up is parallel to the direction, tangent and look-at rails take
   raw.name = "track";
   raw.kind = PathKind::kLinear;
   raw.points = {{0, 0, 0}, {0, 10, 0}, {5, 10, 3}};
-  Result<BakedPath> built = build_path(raw);
-  REQUIRE(built.ok());
-  const auto path = std::make_shared<const BakedPath>(std::move(built).value());
+  const auto path = shared_bake(raw);
   const auto table = make_frame_table(*path);
   for (const glm::dvec3 up : {glm::dvec3(0, 1, 0), glm::dvec3(0, -2, 0)}) {
     for (const OrientationMode mode : {OrientationMode::kTangent, OrientationMode::kLookAt}) {
@@ -219,9 +224,7 @@ TEST_CASE("build_rail on a shared path and frame table: no copy, no second table
   raw.name = "track";
   raw.kind = PathKind::kCatmullRom;
   raw.points = {{0, 0, 0}, {4, 1, 0}, {8, 0, 3}, {12, 2, 1}};
-  Result<BakedPath> built = build_path(raw);
-  REQUIRE(built.ok());
-  const auto path = std::make_shared<const BakedPath>(std::move(built).value());
+  const auto path = shared_bake(raw);
   const auto table = make_frame_table(*path);
   Random rng(3);
   std::vector<BakedRail> rails;
@@ -309,9 +312,7 @@ TEST_CASE("Threads building and sampling rails on one shared path and frame tabl
   raw.kind = PathKind::kCatmullRom;
   raw.closed = true;
   raw.points = {{0, 0, 0}, {10, 2, 0}, {20, 0, 4}, {30, 3, 1}, {15, -5, 2}};
-  Result<BakedPath> built = build_path(raw);
-  REQUIRE(built.ok());
-  const auto path = std::make_shared<const BakedPath>(std::move(built).value());
+  const auto path = shared_bake(raw);
   const auto table = make_frame_table(*path);
   Random rng(99);
   std::vector<RawRail> rails;
