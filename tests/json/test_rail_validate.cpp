@@ -1,6 +1,7 @@
 // RawRail::validate, validate_rail_against_path and the enum names directly (NaN and other values
 // a JSON file cannot hold), and the writer's refusals.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "json_test_helpers.hpp"
@@ -181,6 +182,35 @@ TEST_SUITE("RailValidate") {
     CHECK(validate_rail_against_path(r, loop).ok());  // -q is the same rotation
     r.orientation.rotations.back() = glm::dquat(0, 0, 0, 1);
     CHECK(validate_rail_against_path(r, loop).location() == "orientation/rotations/3");
+  }
+
+  TEST_CASE("json: validate_rail_against_path checks in one order (shape and length rules interleaved as always); the raw-path check is its shape part") {
+    const BakedPath line = line_of(10.0);  // 2 knots
+    RawPath raw;
+    raw.name = "p";
+    raw.kind = PathKind::kLinear;
+    raw.points = {{0, 0, 0}, {10, 0, 0}};
+    // A distance key beyond L comes before a wrong rotation count (the length rule is first).
+    RawRail r = base_rail();
+    r.timing.mode = TimingMode::kDistanceKeys;
+    r.timing.distance_keys = {{0.0, 0.0}, {1.0, 11.0}};
+    r.orientation.mode = OrientationMode::kKeys;
+    r.orientation.rotations = {glm::dquat(1, 0, 0, 0)};
+    CHECK(validate_rail_against_path(r, line).location() == "timing/keys/1/1");
+    CHECK(validate_rail_against_raw_path(r, raw).location() == "orientation/rotations");
+    // Markers one by one: marker 0 beyond L before marker 1 at a knot that does not exist.
+    r = base_rail();
+    r.markers = {RailMarker{"far", 12.0, std::nullopt}, RailMarker{"k", 0.0, std::size_t{5}}};
+    CHECK(validate_rail_against_path(r, line).location() == "markers/0/distance");
+    CHECK(validate_rail_against_raw_path(r, raw).location() == "markers/1/key");
+    // A knot index at the top of size_t does not wrap round into range.
+    r.markers = {RailMarker{"huge", 0.0, SIZE_MAX}};
+    CHECK(validate_rail_against_raw_path(r, raw).code() == ErrorCode::kOutOfRange);
+    CHECK(validate_rail_against_path(r, line).location() == "markers/0/key");
+    r = base_rail();
+    r.roll = {{0.0, 0.0}};
+    r.roll_anchors = {KeyAnchor::at_knot(SIZE_MAX)};
+    CHECK(validate_rail_against_raw_path(r, raw).location() == "roll/0/key");
   }
 
   TEST_CASE("json: the writer refuses non-finite numbers, odd dimensions and bad UTF-8, with the pointer") {

@@ -246,6 +246,16 @@ TEST_CASE("build_rail on a shared path and frame table: no copy, no second table
   REQUIRE_FALSE(none.ok());
   CHECK(none.status().code() == ErrorCode::kMissingField);
   CHECK(none.status().location() == "path");
+  // A frame table of another path does not fit: refused, not read out of its bounds.
+  RawPath other = raw;
+  other.points.push_back({16, 0, 0});
+  const auto other_path = shared_bake(other);
+  Result<BakedRail> misfit = build_rail(random_rail_on(rng, "r", OrientationMode::kRmf, 0), path, make_frame_table(*other_path));
+  REQUIRE_FALSE(misfit.ok());
+  CHECK(misfit.status().code() == ErrorCode::kOutOfRange);
+  CHECK(misfit.status().location() == "frames");
+  CHECK(table->fits(*path));
+  CHECK_FALSE(table->fits(*other_path));
   // The rail is validated against the shared path: a roll key beyond its length.
   RawRail beyond = random_rail_on(rng, "r", OrientationMode::kRmf, 0);
   beyond.roll = {{0.0, 0.0}, {path->length() * 2.0, 1.0}};

@@ -30,7 +30,8 @@ const FollowTrack kNoFollowTrack;  // the track of a rail without follow timing
 }  // namespace
 
 // The core a rail on a shared path costs (bench/README.md lists its bytes); the rest is extras_.
-static_assert(sizeof(void*) != 8 || sizeof(BakedRail) <= 128, "a baked rail's core grew past 128 bytes");
+static_assert(sizeof(void*) != 8 || sizeof(std::string) != 32 || sizeof(BakedRail) <= 128,
+              "a baked rail's core grew past 128 bytes");
 
 BakedRail::BakedRail() noexcept = default;
 BakedRail::BakedRail(BakedRail&&) noexcept = default;
@@ -42,15 +43,24 @@ const std::shared_ptr<const BakedPath>& BakedRail::empty_path() noexcept {
   return kEmpty;
 }
 
-// What a rail without extras reads: the defaults. At namespace scope rather than function-local,
-// so that reading them costs no initialization guard in the sampler.
-const detail::TimingExtras detail::RailExtras::kNoTiming;
-const detail::KeyExtras detail::RailExtras::kNoKeys;
+// What a rail without extras (or without one of their parts) reads: the defaults, built on first
+// use, so that a rail sampled during another file's static initialization finds them.
+const detail::TimingExtras& detail::RailExtras::no_timing() noexcept {
+  static const TimingExtras kNone;
+  return kNone;
+}
+const detail::KeyExtras& detail::RailExtras::no_keys() noexcept {
+  static const KeyExtras kNone;
+  return kNone;
+}
 namespace {
-const detail::RailExtras kNoExtras;
+const detail::RailExtras& no_extras() noexcept {
+  static const detail::RailExtras kNone;
+  return kNone;
+}
 }  // namespace
 
-const detail::RailExtras& BakedRail::extras() const noexcept { return extras_ ? *extras_ : kNoExtras; }
+const detail::RailExtras& BakedRail::extras() const noexcept { return extras_ ? *extras_ : no_extras(); }
 
 const MarkerSet& BakedRail::markers() const noexcept { return extras().keys().markers; }
 

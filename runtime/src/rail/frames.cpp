@@ -188,6 +188,12 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
   return normal;
 }
 
+bool RotationMinimizingFrames::fits(const BakedPath& path) const noexcept {
+  const std::size_t n = path.segment_count();
+  if (n == 0 || !(path.length() > 0.0)) return samples_.empty();
+  return samples_.size() == n * static_cast<std::size_t>(per_segment_ + 1) && length_ == path.length();
+}
+
 std::shared_ptr<const RotationMinimizingFrames> make_frame_table(const BakedPath& path) {
   return std::make_shared<const RotationMinimizingFrames>(path, kFrameTableUp);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -31,7 +32,8 @@ std::vector<std::pair<double, V>> resolved(const std::vector<std::pair<double, V
 
 // The knot `k` becomes after `edit`, or nothing when the edit removes it.
 std::optional<std::size_t> remapped_knot(std::size_t k, const KnotEdit& edit) {
-  if (edit.kind == KnotEdit::Kind::kInserted) return k >= edit.knot ? k + 1 : k;
+  // (A knot past any path, SIZE_MAX, stays where it is rather than wrap to 0: validation refuses it.)
+  if (edit.kind == KnotEdit::Kind::kInserted) return k >= edit.knot && k != SIZE_MAX ? k + 1 : k;
   if (k == edit.knot) return std::nullopt;
   return k > edit.knot ? k - 1 : k;
 }

@@ -55,6 +55,8 @@ class RailBuilderAccess {
     rail.wrap_ = raw.wrap;
     rail.orientation_mode_ = raw.orientation.mode;
     rail.forward_ = raw.orientation.forward;
+    // A target rail is resolved to its index by the set (set_target); built alone, it is named only.
+    if (raw.orientation.mode == OrientationMode::kLookAt && !raw.orientation.target_rail.empty()) rail.target_rail_ = -2;
     auto extras = std::make_unique<detail::RailExtras>();
     if (!(s = bake_timing(raw.timing, follow_target, &rail, extras.get()))) return s;
     if (uses_frames(raw.orientation.mode)) {
@@ -86,8 +88,12 @@ class RailBuilderAccess {
   // look-at), rotation keys, key curves, a camera, markers.
   static bool needs_extras(const RawRail& raw) {
     const bool plain_timing = raw.timing.mode == TimingMode::kSpeed || raw.timing.mode == TimingMode::kKeys;
+    // Samples carry the camera values even without a camera (RailSample's defaults when unchanged).
+    const RailCamera defaults;
+    const bool camera_values = raw.camera.yfov != defaults.yfov || raw.camera.znear != defaults.znear ||
+                               raw.camera.zfar != defaults.zfar;
     return !plain_timing || raw.orientation.mode != OrientationMode::kRmf || !raw.roll.empty() || !raw.scale.empty() ||
-           raw.has_camera || !raw.markers.empty();
+           raw.has_camera || camera_values || !raw.markers.empty();
   }
 
   // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
@@ -171,11 +177,9 @@ class RailBuilderAccess {
       rail->has_scale_ = true;
     }
     rail->has_camera_ = raw.has_camera;
-    if (raw.has_camera) {
-      x->yfov_value = raw.camera.yfov;
-      x->znear = raw.camera.znear;
-      x->zfar = raw.camera.zfar;
-    }
+    x->yfov_value = raw.camera.yfov;
+    x->znear = raw.camera.znear;
+    x->zfar = raw.camera.zfar;
     if (raw.has_camera && !raw.camera.yfov_keys.empty()) {
       x->keys_to_fill().yfov = KeyCurve<double>(resolve_keys(raw.camera.yfov_keys, raw.camera.yfov_anchors, path), period);
       rail->has_yfov_keys_ = true;
@@ -253,6 +257,8 @@ Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const Bui
 Result<BakedRail> build_rail(const RawRail& rail, std::shared_ptr<const BakedPath> path,
                              std::shared_ptr<const RotationMinimizingFrames> frames) {
   if (!path) return Status(ErrorCode::kMissingField, "path", "no baked path given");
+  if (frames && !frames->fits(*path))
+    return Status(ErrorCode::kOutOfRange, "frames", "the frame table was not baked from this path (make_frame_table)");
   return RailBuilderAccess::build(rail, std::move(path), std::move(frames));
 }
 

@@ -95,7 +95,7 @@ Status knot_out_of_range(std::string location, std::size_t knot, std::size_t kno
 Status check_key_knots(const std::vector<KeyAnchor>& anchors, const std::string& what, std::size_t knots) {
   for (std::size_t i = 0; i < anchors.size(); ++i) {
     const KeyAnchor& a = anchors[i];
-    if (a.kind == KeyAnchor::Kind::kKnot && a.knot + 1 > knots) {
+    if (a.kind == KeyAnchor::Kind::kKnot && a.knot >= knots) {
       return knot_out_of_range(what + "/" + std::to_string(i) + "/key", a.knot, knots);
     }
   }
@@ -112,8 +112,24 @@ double max_component_difference(const glm::dquat& a, const glm::dquat& b, double
                    std::fmax(std::fabs(a.z - sign * b.z), std::fabs(a.w - sign * b.w)));
 }
 
-// The rules that need only the path's shape: its kind, whether it is closed, how many knots it has.
-Status validate_rail_against_shape(const RawRail& rail, PathKind kind, bool closed, std::size_t knots) {
+// A closed path is back at point 0 at its last knot: the pose there must be the first one.
+Status check_seam_rotation(const std::vector<glm::dquat>& rotations, std::size_t knots) {
+  const glm::dquat first = normalized(rotations.front());
+  const glm::dquat last = normalized(rotations.back());
+  const double diff =
+      std::fmin(max_component_difference(first, last, 1.0), max_component_difference(first, last, -1.0));
+  if (diff <= kSeamRotationTolerance) return Status();
+  return Status(ErrorCode::kOutOfRange, "orientation/rotations/" + std::to_string(knots - 1),
+                "on a closed path the last rotation must equal the first (q or -q; differs by " + number_text(diff) +
+                    ")");
+}
+
+// Every rule, in one order whichever are checked: the shape rules need only the path's kind,
+// closure and knot count; the length rules (skipped when `baked` is null: the reader's check)
+// need the baked path.
+Status validate_rail_rules(const RawRail& rail, PathKind kind, bool closed, std::size_t knots, const BakedPath* baked) {
+  const double length = baked ? baked->length() : 0.0;
+
   if (kind == PathKind::kStep && rail.timing.mode != TimingMode::kKeys) {
     return Status(ErrorCode::kUnsupported, "timing/mode",
                   std::string("a step path takes only `keys` timing, not `") + timing_mode_name(rail.timing.mode) +
@@ -126,46 +142,7 @@ Status validate_rail_against_shape(const RawRail& rail, PathKind kind, bool clos
                   "a follow rail on a closed path cannot ping-pong (use loop or clamp)");
   }
 
-  if (rail.orientation.mode == OrientationMode::kKeys) {
-    const auto& rotations = rail.orientation.rotations;
-    if (rotations.size() != knots) {
-      return Status(ErrorCode::kBadCount, "orientation/rotations",
-                    "expected " + std::to_string(knots) + " rotations (one per knot" +
-                        (closed ? std::string(", the last repeating the first") : std::string()) + "), got " +
-                        std::to_string(rotations.size()));
-    }
-    // A closed path is back at point 0 at its last knot: the pose there must be the first one.
-    if (closed && knots >= 2) {
-      const glm::dquat first = normalized(rotations.front());
-      const glm::dquat last = normalized(rotations.back());
-      const double diff = std::fmin(max_component_difference(first, last, 1.0),
-                                    max_component_difference(first, last, -1.0));
-      if (!(diff <= kSeamRotationTolerance)) {
-        return Status(ErrorCode::kOutOfRange, "orientation/rotations/" + std::to_string(knots - 1),
-                      "on a closed path the last rotation must equal the first (q or -q; differs by " +
-                          number_text(diff) + ")");
-      }
-    }
-  }
-
-  // Keys and markers (extension) at a knot: a knot that exists.
-  if (Status s = check_key_knots(rail.roll_anchors, "roll", knots); !s.ok()) return s;
-  if (Status s = check_key_knots(rail.scale_anchors, "scale", knots); !s.ok()) return s;
-  if (rail.has_camera) {
-    if (Status s = check_key_knots(rail.camera.yfov_anchors, "camera/yfov_keys", knots); !s.ok()) return s;
-  }
-  for (std::size_t i = 0; i < rail.markers.size(); ++i) {
-    const RailMarker& m = rail.markers[i];
-    if (m.key && *m.key + 1 > knots) return knot_out_of_range("markers/" + std::to_string(i) + "/key", *m.key, knots);
-  }
-  return Status();
-}
-
-// The rules that need the path's length L.
-Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) {
-  const double length = path.length();
-
-  if (rail.timing.mode == TimingMode::kDistanceKeys) {
+  if (baked && rail.timing.mode == TimingMode::kDistanceKeys) {
     const auto& keys = rail.timing.distance_keys;
     for (std::size_t i = 0; i < keys.size(); ++i) {
       if (!within_length(keys[i].second, length)) {
@@ -174,22 +151,50 @@ Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) 
     }
   }
 
-  if (Status s = check_key_list(rail.roll, rail.roll_anchors, "roll", path); !s.ok()) return s;
-  if (Status s = check_key_list(rail.scale, rail.scale_anchors, "scale", path); !s.ok()) return s;
+  if (rail.orientation.mode == OrientationMode::kKeys) {
+    const auto& rotations = rail.orientation.rotations;
+    if (rotations.size() != knots) {
+      return Status(ErrorCode::kBadCount, "orientation/rotations",
+                    "expected " + std::to_string(knots) + " rotations (one per knot" +
+                        (closed ? std::string(", the last repeating the first") : std::string()) + "), got " +
+                        std::to_string(rotations.size()));
+    }
+    if (closed && knots >= 2) {
+      if (Status s = check_seam_rotation(rotations, knots); !s.ok()) return s;
+    }
+  }
+
+  // Roll, scale and yfov keys: knot keys at knots that exist, then (with the length) the placed
+  // keys within [0, L] and in order.
+  if (Status s = check_key_knots(rail.roll_anchors, "roll", knots); !s.ok()) return s;
+  if (baked) {
+    if (Status s = check_key_list(rail.roll, rail.roll_anchors, "roll", *baked); !s.ok()) return s;
+  }
+  if (Status s = check_key_knots(rail.scale_anchors, "scale", knots); !s.ok()) return s;
+  if (baked) {
+    if (Status s = check_key_list(rail.scale, rail.scale_anchors, "scale", *baked); !s.ok()) return s;
+  }
   if (rail.has_camera) {
     const RailCamera& camera = rail.camera;
-    if (Status s = check_key_list(camera.yfov_keys, camera.yfov_anchors, "camera/yfov_keys", path); !s.ok()) return s;
+    if (Status s = check_key_knots(camera.yfov_anchors, "camera/yfov_keys", knots); !s.ok()) return s;
+    if (baked) {
+      if (Status s = check_key_list(camera.yfov_keys, camera.yfov_anchors, "camera/yfov_keys", *baked); !s.ok())
+        return s;
+    }
   }
-  // Markers (extension): at a distance within [0, L]; none where the motion repeats with period 0
-  // (a closed path, or a loop rail, of zero length).
+
+  // Markers (extension): none where the motion repeats with period 0 (a closed path, or a loop
+  // rail, of zero length); at a knot that exists, or at a distance within [0, L].
   for (std::size_t i = 0; i < rail.markers.size(); ++i) {
     const RailMarker& m = rail.markers[i];
     const std::string where = "markers/" + std::to_string(i);
-    if ((path.closed() || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
+    if (baked && (closed || rail.wrap == WrapMode::kLoop) && !(length > 0.0)) {
       return Status(ErrorCode::kUnsupported, where, "markers on a closed path or loop rail of zero length");
     }
+    if (m.key && *m.key >= knots) return knot_out_of_range(where + "/key", *m.key, knots);
     const bool at_distance = !m.key && !m.ratio;
-    if (at_distance && !within_length(m.distance, length)) return distance_out_of_range(where + "/distance", m.distance, length);
+    if (baked && at_distance && !within_length(m.distance, length))
+      return distance_out_of_range(where + "/distance", m.distance, length);
   }
   return Status();
 }
@@ -197,12 +202,11 @@ Status validate_rail_against_length(const RawRail& rail, const BakedPath& path) 
 }  // namespace
 
 Status validate_rail_against_raw_path(const RawRail& rail, const RawPath& path) {
-  return validate_rail_against_shape(rail, path.kind, path.closed, path.knot_count());
+  return validate_rail_rules(rail, path.kind, path.closed, path.knot_count(), nullptr);
 }
 
 Status validate_rail_against_path(const RawRail& rail, const BakedPath& path) {
-  if (Status s = validate_rail_against_shape(rail, path.kind(), path.closed(), path.knots().size()); !s.ok()) return s;
-  return validate_rail_against_length(rail, path);
+  return validate_rail_rules(rail, path.kind(), path.closed(), path.knots().size(), &path);
 }
 
 Status order_follow_rails(const std::vector<RawRail>& rails, std::vector<std::size_t>* order) {

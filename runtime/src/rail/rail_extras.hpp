@@ -50,11 +50,12 @@ struct RailExtras {
   std::unique_ptr<TimingExtras> timing_part;
   std::unique_ptr<KeyExtras> key_part;
 
-  // The parts, or empty ones when null (namespace-scope objects, so that a sample pays no guard).
-  const TimingExtras& timing() const noexcept { return timing_part ? *timing_part : kNoTiming; }
-  const KeyExtras& keys() const noexcept { return key_part ? *key_part : kNoKeys; }
-  static const TimingExtras kNoTiming;
-  static const KeyExtras kNoKeys;
+  // The parts, or empty ones when null (function-local statics, safe whenever they are first read;
+  // only a rail without the part pays their guard).
+  const TimingExtras& timing() const noexcept { return timing_part ? *timing_part : no_timing(); }
+  const KeyExtras& keys() const noexcept { return key_part ? *key_part : no_keys(); }
+  static const TimingExtras& no_timing() noexcept;
+  static const KeyExtras& no_keys() noexcept;
   // The builder's: the part, made on first use.
   TimingExtras& timing_to_fill() {
     if (!timing_part) timing_part = std::make_unique<TimingExtras>();

@@ -66,7 +66,10 @@ class BakedRail {
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
   /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.
-  int target_rail_index() const noexcept { return target_rail_; }
+  int target_rail_index() const noexcept { return target_rail_ >= 0 ? target_rail_ : -1; }
+  /// Whether the rail looks at another rail (look-at with a `target_rail`), built in a set or not:
+  /// a rail built alone then needs the target's position passed to sample().
+  bool looks_at_rail() const noexcept { return target_rail_ != -1; }
   /// Follow timing (extension): the baked auto-dolly track (time -> unwrapped distance along this
   /// rail's path; include motion/auto_dolly.hpp to query it) and the index of the rail it follows
   /// within its set; an empty track and -1 for other timings.
@@ -81,7 +84,8 @@ class BakedRail {
   /// The rail's markers (rail-file `markers`), built on its path: knot markers at their knot's
   /// distance. The set is closed (repeating every L, L stored as the seam 0) on a loop rail, even
   /// on an open path (its end and start are one instant), and on a clamp rail of a closed path;
-  /// open on a ping-pong rail (a marker at L stays there: the far turn).
+  /// open on a ping-pong rail (a marker at L stays there: the far turn). A rail without markers has
+  /// an empty set (of length 0: nothing is stored for it).
   const MarkerSet& markers() const noexcept;
   /// Unwrapped travel at `time`, in world units, what the marker queries take: clamp, the distance
   /// along the path; loop, lap * L + distance (laps counted from the start, negative before it);
@@ -145,7 +149,7 @@ class BakedRail {
   double start_ = 0.0;     // motion start time
   double duration_ = 0.0;  // T
   double speed_ = 0.0;     // kSpeed
-  int target_rail_ = -1;   // look-at target_rail: index of the target in the set
+  int target_rail_ = -1;   // look-at target_rail: index of the target in the set, -2 when built alone
   int follow_rail_ = -1;   // kFollow timing: index of the followed rail in the set
   TimingMode timing_mode_ = TimingMode::kKeys;
   WrapMode wrap_ = WrapMode::kClamp;

@@ -49,6 +49,9 @@ class RotationMinimizingFrames {
   bool has_frames() const noexcept { return !samples_.empty(); }
   /// The normal at the path's start (the seeded one); `up` normalized on a path without frames.
   glm::dvec3 first_normal() const noexcept { return samples_.empty() ? up_ : samples_.front().normal; }
+  /// Whether this table could have been baked from `path`: as many samples as its segments take and
+  /// the same length (a table of another path would be read out of its bounds).
+  bool fits(const BakedPath& path) const noexcept;
   /// Bytes of the baked table.
   std::size_t memory_bytes() const noexcept { return samples_.capacity() * sizeof(Sample) + mirrored_.capacity() / 8; }
 
@@ -82,7 +85,8 @@ constexpr bool uses_frames(OrientationMode mode) noexcept { return mode != Orien
 /// one constant angle: the angle, at the path's start, from the table's first normal to the rail's.
 /// A rail whose first normal is the table's (every rail with the default up) reads the table as it
 /// is, bit for bit the frames a table of its own would give. A loop's closing twist is the table's
-/// (the same for every seed). Copyable and small: two shared pointers (32 B), the second null for
+/// (the same for every seed) unless the loop's transport is a mirror, where the turn reverses its
+/// sense once round and the rail's own twist is spread instead. Copyable and small: two shared pointers (32 B), the second null for
 /// a rail that reads the table as it is.
 class RailFrames {
  public:

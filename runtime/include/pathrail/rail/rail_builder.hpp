@@ -29,7 +29,8 @@ Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const Bui
 /// table (make_frame_table(*path), or another rail's frames().table() on the same path) or null, in
 /// which case one is baked if the rail's orientation uses frames. Passing the same path and table to
 /// many rails makes them share both; each rail then costs its own keys and a few hundred bytes.
-/// The rail is validated against the path as above; a null path is kMissingField at "path".
+/// The rail is validated against the path as above; a null path is kMissingField at "path", a
+/// table that does not fit the path (RotationMinimizingFrames::fits) kOutOfRange at "frames".
 Result<BakedRail> build_rail(const RawRail& rail, std::shared_ptr<const BakedPath> path,
                              std::shared_ptr<const RotationMinimizingFrames> frames = nullptr);
 
@@ -42,8 +43,10 @@ Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vec
 
 /// Builds only the rails `wanted` (indices into `rails`) and what they depend on: the rails they
 /// follow and look at, transitively, and their paths. rails() holds them in file order
-/// (RailSet::file_index maps back); errors are located as above, for the rails built. An index out
-/// of range is kOutOfRange at "rails/K" (K: its place in `wanted`).
+/// (RailSet::file_index maps back); errors are located as above, for the rails built, except that
+/// the follow chains of every rail are ordered first (a follow cycle or a missing followed rail
+/// anywhere in `rails` is an error). An index out of range is kOutOfRange at "rails/K" (K: its
+/// place in `wanted`).
 Result<RailSet> build_rail_set(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
                                const std::vector<std::size_t>& wanted, const BuildOptions& options = {});
 
