@@ -315,7 +315,7 @@ TEST_CASE("baked rails export directly, byte for byte as their set; a rail looki
   with_null.push_back(nullptr);
   const Result<std::string> null_rail = export_gltf(with_null);
   REQUIRE_FALSE(null_rail.ok());
-  CHECK(null_rail.status().location() == "rails/" + std::to_string(alone.size()));
+  CHECK(null_rail.status().location() == "/rails/" + std::to_string(alone.size()));
   // A look-at rail with a target rail, on its own: refused, located at its place in the list.
   const RailSet looking = rails_from(R"({"pathrail": 1,
     "paths": [{"name": "p", "kind": "linear", "points": [[0,0,0],[10,0,0]]}],
@@ -327,4 +327,23 @@ TEST_CASE("baked rails export directly, byte for byte as their set; a rail looki
   CHECK(refused.status().code() == ErrorCode::kUnsupported);
   CHECK(refused.status().location() == "/rails/1/orientation/target_rail");
   CHECK(export_gltf(looking).ok());
+  // The same look-at rail built alone (build_rail) names its target without a set: refused too.
+  RawRail cam;
+  cam.name = "cam";
+  cam.path = "p";
+  cam.timing.mode = TimingMode::kSpeed;
+  cam.timing.speed = 1.0;
+  cam.orientation.mode = OrientationMode::kLookAt;
+  cam.orientation.target_rail = "runner";
+  RawPath line;
+  line.name = "p";
+  line.kind = PathKind::kLinear;
+  line.points = {{0, 0, 0}, {10, 0, 0}};
+  Result<BakedRail> alone_cam = build_rail(cam, line);
+  REQUIRE(alone_cam.ok());
+  CHECK(alone_cam->looks_at_rail());
+  CHECK(alone_cam->target_rail_index() == -1);
+  const Result<std::string> refused_alone = export_gltf(std::vector<const BakedRail*>{&alone_cam.value()});
+  REQUIRE_FALSE(refused_alone.ok());
+  CHECK(refused_alone.status().location() == "/rails/0/orientation/target_rail");
 }

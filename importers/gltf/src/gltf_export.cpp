@@ -422,7 +422,7 @@ Result<std::string> export_impl(const std::vector<ExportSource>& rails, const Gl
   if (Status s = check_gltf_axes(options.up_axis, options.unit_scale); !s) return s;
   ExportDoc out;
   for (const ExportSource& rail : rails) {
-    if (!rail.set && rail.rail->orientation_mode() == OrientationMode::kLookAt && rail.rail->target_rail_index() >= 0)
+    if (!rail.set && rail.rail->looks_at_rail())
       return Status(ErrorCode::kUnsupported, "/rails/" + std::to_string(rail.number) + "/orientation/target_rail",
                     "a rail that looks at another rail is exported with its set (export_gltf(const RailSet&))");
     if (Status s = export_rail(rail, options, &out); !s) return s;
@@ -481,7 +481,7 @@ Result<std::string> export_gltf(const RailSet& set, const GltfExportOptions& opt
 
 Result<std::string> export_gltf(const std::vector<const BakedRail*>& rails, const GltfExportOptions& options) {
   for (std::size_t r = 0; r < rails.size(); ++r)
-    if (!rails[r]) return Status(ErrorCode::kMissingField, "rails/" + std::to_string(r), "null rail");
+    if (!rails[r]) return Status(ErrorCode::kMissingField, "/rails/" + std::to_string(r), "null rail");
   return export_sources(sources_of(rails), options);
 }
 
@@ -491,7 +491,7 @@ Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExpo
 
 Status write_gltf_file(const std::vector<const BakedRail*>& rails, const std::string& filename, GltfExportOptions options) {
   for (std::size_t r = 0; r < rails.size(); ++r)
-    if (!rails[r]) return Status(ErrorCode::kMissingField, "rails/" + std::to_string(r), "null rail");
+    if (!rails[r]) return Status(ErrorCode::kMissingField, "/rails/" + std::to_string(r), "null rail");
   return write_sources(sources_of(rails), filename, options);
 }
 
