@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "pathrail/path/path_builder.hpp"
+#include "pathrail/rail/rail_check.hpp"
 
 namespace pathrail::cli {
 
@@ -245,6 +246,19 @@ BakedPath bake_file_path(const std::string& filename, const RailFile& file, std:
     input_error(filename + ": " + Status(e.code(), e.location().empty() ? at : at + "/" + e.location(), e.message()).to_string());
   }
   return std::move(built).value();
+}
+
+void check_rail_lengths(const std::string& filename, const RailFile& file) {
+  std::map<std::string, std::size_t> path_index;
+  for (std::size_t j = 0; j < file.paths.size(); ++j) path_index[file.paths[j].name] = j;
+  std::map<std::size_t, BakedPath> baked;  // each path a rail uses, baked once
+  for (std::size_t i = 0; i < file.rails.size(); ++i) {
+    const std::size_t j = path_index.at(file.rails[i].path);  // the reader resolved every name
+    auto it = baked.find(j);
+    if (it == baked.end()) it = baked.emplace(j, bake_file_path(filename, file, j)).first;
+    const Status s = validate_rail_against_path(file.rails[i], it->second);
+    if (!s) input_error(filename + ": " + s.with_location_prefix("/rails/" + std::to_string(i) + "/").to_string());
+  }
 }
 
 const RawPath& select_path(const RailFile& file, const std::string& filename, const std::optional<std::string>& name) {

@@ -102,6 +102,11 @@ RailFile load_rail_file(const std::string& filename);
 /// arc-length table limit) exits 1 located at the path: "FILE: /paths/INDEX/points/3: message".
 BakedPath bake_file_path(const std::string& filename, const RailFile& file, std::size_t index);
 
+/// Checks every rail of the file against its baked path (the rules that need a path's length, which
+/// the reader, baking no path, leaves to the build), for verbs that write the rails out without
+/// building them; bad input (exit 1) at "/rails/I/...", or at "/paths/J" when the path cannot bake.
+void check_rail_lengths(const std::string& filename, const RailFile& file);
+
 /// The path named `name` (or the only one when `name` is empty); bad input when missing or ambiguous.
 const RawPath& select_path(const RailFile& file, const std::string& filename, const std::optional<std::string>& name);
 const RawRail& select_rail(const RailFile& file, const std::string& filename, const std::optional<std::string>& name);

@@ -32,6 +32,7 @@ int run_convert(const Argv& argv) {
       if (args.has(flag)) usage_error(std::string(flag) + " goes with --to gltf");
   if (*to == "bezier") {
     const RailFile file = load_rail_file(filename);
+    check_rail_lengths(filename, file);  // the rails are written out
     Result<std::string> text = write_rail_json(to_bezier_file(filename, file));
     if (!text) input_error(filename + ": " + text.status().to_string());
     emit(args.value("-o"), text.value());

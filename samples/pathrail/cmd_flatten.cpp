@@ -1,6 +1,7 @@
 // pathrail flatten FILE (--tolerance T | --max-length L) [--max-depth D] [--stats] [-o OUT]
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ int run_flatten(const Argv& argv) {
   }
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
+  check_rail_lengths(filename, file);  // the rails are written out
   reject_step_paths(file, filename, "flatten");
 
   std::vector<RawPath> paths;
@@ -93,14 +95,17 @@ int run_flatten(const Argv& argv) {
         std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform.value().points.size() - (raw.closed ? 1 : 0));
       std::fprintf(stderr, "\n");
     }
-    // Every knot of the path is a vertex of the polyline (each segment's polyline ends at its p3):
-    // where it went, for the rails' keys and markers placed at knots.
+    // Every knot of the path is a vertex of the polyline (each segment's polyline ends at its p3,
+    // parameter i + 1 exactly): where it went, for the rails' keys and markers placed at knots. The
+    // first vertex at an integer parameter is the knot (a piece starting 1 ulp after it rounds to
+    // the same parameter, after it).
     std::vector<std::size_t>& knots = knot_maps[raw.name];
-    knots.assign(path.segment_count() + 1, 0);
+    knots.assign(path.segment_count() + 1, SIZE_MAX);
     for (std::size_t k = 0; k < poly.params.size(); ++k) {
-      const double knot = std::round(poly.params[k]);
-      if (std::fabs(poly.params[k] - knot) <= 1e-9 && knot >= 0.0 && knot < static_cast<double>(knots.size()))
-        knots[static_cast<std::size_t>(knot)] = vertex_knot[k];
+      const double knot = std::floor(poly.params[k]);
+      if (poly.params[k] != knot || knot < 0.0 || !(knot < static_cast<double>(knots.size()))) continue;
+      std::size_t& slot = knots[static_cast<std::size_t>(knot)];
+      if (slot == SIZE_MAX) slot = vertex_knot[k];
     }
     paths.push_back(std::move(out));
   }

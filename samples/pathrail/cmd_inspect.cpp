@@ -89,7 +89,7 @@ void print_text(const std::string& filename, const RailFile& file, const std::ve
     if (!r.scale.empty()) std::printf(", scale %zu keys", r.scale.size());
     if (r.has_camera) std::printf(", camera yfov %s", format_number(r.camera.yfov).c_str());
     std::printf("\n");
-    const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
+    const BakedRail& baked = set.rails()[static_cast<std::size_t>(&r - file.rails.data())];  // every rail built
     std::printf("  motion from %s s for %s s (path length %s)\n", format_number(baked.start_time()).c_str(),
                 format_number(baked.duration()).c_str(), format_number(baked.path().length()).c_str());
     for (std::size_t i = 0; i < r.markers.size(); ++i) {
@@ -148,7 +148,7 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, c
     j.key("name").value(r.name).key("path").value(r.path);
     j.key("timing").value(timing_mode_name(r.timing.mode)).key("wrap").value(wrap_mode_name(r.wrap));
     j.key("orientation").value(orientation_mode_name(r.orientation.mode));
-    const BakedRail& baked = set.rails()[static_cast<std::size_t>(set.find(r.name))];
+    const BakedRail& baked = set.rails()[static_cast<std::size_t>(&r - file.rails.data())];  // every rail built
     j.key("start").value(baked.start_time()).key("duration").value(baked.duration());
     j.key("roll_keys").value(r.roll.size()).key("scale_keys").value(r.scale.size()).key("camera").value(r.has_camera);
     j.key("markers").begin_array();
@@ -182,12 +182,13 @@ int run_inspect(const Argv& argv) {
   const RailFile file = load_rail_file(filename);
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(filename + ": " + set.status().to_string());
-  // The paths the rails use are baked once, in the set; the others here.
+  // The paths the rails use are baked once, in the set (in file order); the others here.
   std::vector<BuiltPath> built;
+  std::size_t next_used = 0;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     std::shared_ptr<const BakedPath> path;
-    for (const std::shared_ptr<const BakedPath>& used : set->paths())
-      if (used->name() == file.paths[i].name) path = used;
+    const auto& used = set->paths();
+    if (next_used < used.size() && used[next_used]->name() == file.paths[i].name) path = used[next_used++];
     if (!path) path = std::make_shared<const BakedPath>(bake_file_path(filename, file, i));
     BuiltPath b{&file.paths[i], std::move(path), {}};
     b.joins = analyze_continuity(*b.path, options);

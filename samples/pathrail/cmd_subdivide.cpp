@@ -37,6 +37,7 @@ int run_subdivide(const Argv& argv) {
 
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
+  check_rail_lengths(filename, file);  // the rails are written out
   reject_step_paths(file, filename, "subdivide");
   std::vector<RawPath> paths;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <unordered_map>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "pathrail/path/path_builder.hpp"
@@ -78,27 +80,28 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
     }
   }
   // A rail that looks at or follows a dropped rail goes too (repeat until nothing changes).
-  auto dropped = [&](const std::string& name) {
-    for (std::size_t j = 0; j < input.rails.size(); ++j)
-      if (input.rails[j].name == name && !keep[j]) return true;
-    return false;
-  };
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t i = 0; i < input.rails.size(); ++i) {
+  // A rail that follows (or looks at) a dropped rail goes too, and so on along the chains: a
+  // worklist over the rails that name each dropped rail, linear in the rails.
+  std::unordered_map<std::string, std::vector<std::size_t>> dependents;
+  for (std::size_t i = 0; i < input.rails.size(); ++i) {
+    const RawRail& rail = input.rails[i];
+    if (rail.timing.mode == TimingMode::kFollow) dependents[rail.timing.target_rail].push_back(i);
+    if (rail.orientation.mode == OrientationMode::kLookAt && !rail.orientation.target_rail.empty())
+      dependents[rail.orientation.target_rail].push_back(i);
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < input.rails.size(); ++i)
+    if (!keep[i]) todo.push_back(i);
+  while (!todo.empty()) {
+    const std::string& name = input.rails[todo.back()].name;
+    todo.pop_back();
+    const auto found = dependents.find(name);
+    if (found == dependents.end()) continue;
+    for (const std::size_t i : found->second) {
       if (!keep[i]) continue;
-      const RawRail& rail = input.rails[i];
-      std::string target;
-      if (rail.timing.mode == TimingMode::kFollow && dropped(rail.timing.target_rail)) {
-        target = rail.timing.target_rail;
-      } else if (rail.orientation.mode == OrientationMode::kLookAt && dropped(rail.orientation.target_rail)) {
-        target = rail.orientation.target_rail;
-      }
-      if (!target.empty()) {
-        keep[i] = false;
-        reason[i] = "its target rail '" + target + "' was dropped";
-        changed = true;
-      }
+      keep[i] = false;
+      reason[i] = "its target rail '" + name + "' was dropped";
+      todo.push_back(i);
     }
   }
   for (std::size_t i = 0; i < input.rails.size(); ++i) {

@@ -107,7 +107,7 @@ TEST_SUITE("CliCatalogue") {
       {"name": "ok", "kind": "linear", "points": [[0,0,0],[1,0,0]]},
       {"name": "huge", "kind": "linear", "points": [[0,0,0],[1e200,0,0],[1e200,1e200,0]]}],
       "rails": [{"name": "r", "path": "huge"}]})");
-    for (const std::string verb : {"sample '" + file + "' --rail r", "inspect '" + file + "'",
+    for (const std::string& verb : {"sample '" + file + "' --rail r", "inspect '" + file + "'",
                                    "eval '" + file + "' --path huge --param 0.5", "convert '" + file + "' --to bezier",
                                    "flatten '" + file + "' --tolerance 0.1"}) {
       INFO(verb);
@@ -115,5 +115,22 @@ TEST_SUITE("CliCatalogue") {
       CHECK(r.exit_code == 1);
       CHECK(r.err.find(": /paths/1/points/0: ") != std::string::npos);
     }
+  }
+
+  TEST_CASE("cli catalogue: verbs that write the rails out refuse a rail beyond its path's length, as the reader used to") {
+    // The reader bakes no path: convert --to bezier, flatten and subdivide check the rails they
+    // copy against their paths; sample builds only its rail, so another rail's error stays silent.
+    const std::string file = write_temp_file("catalogue_roll_beyond.json", R"({"pathrail": 1, "paths": [
+      {"name": "p", "kind": "linear", "points": [[0,0,0],[10,0,0]]}],
+      "rails": [{"name": "good", "path": "p"}, {"name": "bad", "path": "p", "roll": [[0, 0], [11, 1]]}]})");
+    for (const std::string& verb : {"convert '" + file + "' --to bezier", "flatten '" + file + "' --tolerance 0.1",
+                                   "subdivide '" + file + "' --levels 1", "inspect '" + file + "'",
+                                   "sample '" + file + "' --rail bad"}) {
+      INFO(verb);
+      const CliResult r = run_cli(verb);
+      CHECK(r.exit_code == 1);
+      CHECK(r.err.find(": /rails/1/roll/1/0: ") != std::string::npos);
+    }
+    CHECK(run_cli("sample '" + file + "' --rail good --frames 2").exit_code == 0);
   }
 }
