@@ -226,15 +226,16 @@ void emit(const std::optional<std::string>& output, const std::string& text) {
   if (!s) input_error(*output + ": " + s.message());
 }
 
+std::string file_error_line(const std::string& filename, const Status& s) {
+  // File-level errors (cannot open, too large) carry the file name as their location already.
+  return s.location() == filename ? s.to_string() : filename + ": " + s.to_string();
+}
+
 RailFile load_rail_file(const std::string& filename) {
   ImportReport report;
   Result<RailFile> file = read_rail_file(filename, JsonReadOptions{}, &report);
   for (const std::string& w : report.warnings) std::cerr << filename << ": warning: " << w << "\n";
-  if (!file) {
-    // File-level errors (cannot open, too large) carry the file name as their location already.
-    const Status s = file.status();
-    input_error(s.location() == filename ? s.to_string() : filename + ": " + s.to_string());
-  }
+  if (!file) input_error(file_error_line(filename, file.status()));
   return std::move(file).value();
 }
 

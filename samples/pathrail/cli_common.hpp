@@ -94,6 +94,10 @@ std::string json_string(const std::string& s);
 /// is bad input (exit 1) naming the file.
 void emit(const std::optional<std::string>& output, const std::string& text);
 
+/// An importer's error as one line, "FILE: location: message", or the status alone when its
+/// location is the file itself (the importers' file-level errors: cannot open, too large).
+std::string file_error_line(const std::string& filename, const Status& s);
+
 /// Reads and validates a rail file; any error exits 1 with "FILE: location: message". Warnings go
 /// to stderr as "FILE: warning: ...".
 RailFile load_rail_file(const std::string& filename);

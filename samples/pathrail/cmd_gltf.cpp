@@ -72,7 +72,7 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
   GltfReadOptions read_options;
   parse_axes(args, &read_options.up_axis, &read_options.unit_scale);
   Result<GltfDocument> doc = read_gltf_file(filename, read_options);
-  if (!doc) input_error(filename + ": " + doc.status().to_string());
+  if (!doc) input_error(file_error_line(filename, doc.status()));
   for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
   if (doc->animations.empty()) input_error(filename + ": animations: the file has no animation");
   int index = 0;
