@@ -89,19 +89,19 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
     if (rail.orientation.mode == OrientationMode::kLookAt && !rail.orientation.target_rail.empty())
       dependents[rail.orientation.target_rail].push_back(i);
   }
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> pending;  // dropped rails whose dependents are not yet dropped
   for (std::size_t i = 0; i < input.rails.size(); ++i)
-    if (!keep[i]) todo.push_back(i);
-  while (!todo.empty()) {
-    const std::string& name = input.rails[todo.back()].name;
-    todo.pop_back();
+    if (!keep[i]) pending.push_back(i);
+  while (!pending.empty()) {
+    const std::string& name = input.rails[pending.back()].name;
+    pending.pop_back();
     const auto found = dependents.find(name);
     if (found == dependents.end()) continue;
     for (const std::size_t i : found->second) {
       if (!keep[i]) continue;
       keep[i] = false;
       reason[i] = "its target rail '" + name + "' was dropped";
-      todo.push_back(i);
+      pending.push_back(i);
     }
   }
   for (std::size_t i = 0; i < input.rails.size(); ++i) {

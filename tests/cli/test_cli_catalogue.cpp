@@ -20,6 +20,16 @@ namespace {
 const std::string kDemo = std::string(PATHRAIL_SAMPLES_DATA) + "/camera_rail.json";
 const std::string kOut = std::string(PATHRAIL_TEST_OUTPUT) + "/catalogue";
 
+// Each command exits 1 (bad input) with `located` (": /pointer: ") in its error.
+void expect_bad_input_at(const std::vector<std::string>& commands, const std::string& located) {
+  for (const std::string& command : commands) {
+    INFO(command);
+    const CliResult r = run_cli(command);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(located) != std::string::npos);
+  }
+}
+
 int count_lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
@@ -107,14 +117,10 @@ TEST_SUITE("CliCatalogue") {
       {"name": "ok", "kind": "linear", "points": [[0,0,0],[1,0,0]]},
       {"name": "huge", "kind": "linear", "points": [[0,0,0],[1e200,0,0],[1e200,1e200,0]]}],
       "rails": [{"name": "r", "path": "huge"}]})");
-    for (const std::string& verb : {"sample '" + file + "' --rail r", "inspect '" + file + "'",
-                                   "eval '" + file + "' --path huge --param 0.5", "convert '" + file + "' --to bezier",
-                                   "flatten '" + file + "' --tolerance 0.1"}) {
-      INFO(verb);
-      const CliResult r = run_cli(verb);
-      CHECK(r.exit_code == 1);
-      CHECK(r.err.find(": /paths/1/points/0: ") != std::string::npos);
-    }
+    expect_bad_input_at({"sample '" + file + "' --rail r", "inspect '" + file + "'",
+                         "eval '" + file + "' --path huge --param 0.5", "convert '" + file + "' --to bezier",
+                         "flatten '" + file + "' --tolerance 0.1"},
+                        ": /paths/1/points/0: ");
   }
 
   TEST_CASE("cli catalogue: verbs that write the rails out refuse a rail beyond its path's length, as the reader used to") {
@@ -123,14 +129,9 @@ TEST_SUITE("CliCatalogue") {
     const std::string file = write_temp_file("catalogue_roll_beyond.json", R"({"pathrail": 1, "paths": [
       {"name": "p", "kind": "linear", "points": [[0,0,0],[10,0,0]]}],
       "rails": [{"name": "good", "path": "p"}, {"name": "bad", "path": "p", "roll": [[0, 0], [11, 1]]}]})");
-    for (const std::string& verb : {"convert '" + file + "' --to bezier", "flatten '" + file + "' --tolerance 0.1",
-                                   "subdivide '" + file + "' --levels 1", "inspect '" + file + "'",
-                                   "sample '" + file + "' --rail bad"}) {
-      INFO(verb);
-      const CliResult r = run_cli(verb);
-      CHECK(r.exit_code == 1);
-      CHECK(r.err.find(": /rails/1/roll/1/0: ") != std::string::npos);
-    }
+    expect_bad_input_at({"convert '" + file + "' --to bezier", "flatten '" + file + "' --tolerance 0.1",
+                         "subdivide '" + file + "' --levels 1", "inspect '" + file + "'", "sample '" + file + "' --rail bad"},
+                        ": /rails/1/roll/1/0: ");
     CHECK(run_cli("sample '" + file + "' --rail good --frames 2").exit_code == 0);
   }
 }

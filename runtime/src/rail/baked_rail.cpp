@@ -139,25 +139,26 @@ double BakedRail::follow_travel(double time) const noexcept {
   // lap L + L - d back).
   const double T = duration_;
   const double t = time - start_;
-  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return extras().timing().follow->distance(start_ + wrap_time(time));
+  const FollowTrack& track = *extras().timing().follow;
+  if (wrap_ == WrapMode::kClamp || !(T > 0.0)) return track.distance(start_ + wrap_time(time));
   if (!std::isfinite(t)) return t;
   double lap = 0.0, r = 0.0;
   split_period(t, T, &lap, &r);
   const double L = path().length();
   if (wrap_ == WrapMode::kLoop) {
-    const double net = extras().timing().follow->distance(start_ + T) - extras().timing().follow->distance(start_);
+    const double net = track.distance(start_ + T) - track.distance(start_);
     const double period = L > 0.0 ? L * std::round(net / L) : 0.0;
-    return lap * period + extras().timing().follow->distance(start_ + r);
+    return lap * period + track.distance(start_ + r);
   }
   const bool back = std::fmod(lap, 2.0) != 0.0;
-  const double d = std::clamp(extras().timing().follow->distance(start_ + (back ? T - r : r)), 0.0, L);
+  const double d = std::clamp(track.distance(start_ + (back ? T - r : r)), 0.0, L);
   return lap * L + (back ? L - d : d);
 }
 
 CrossingQuery BakedRail::crossed_travel(double from, double to, MarkerCrossing* out,
                                         std::size_t capacity) const noexcept {
-  return wrap_ == WrapMode::kPingPong ? extras().keys().markers.crossed_ping_pong(from, to, out, capacity)
-                                      : extras().keys().markers.crossed(from, to, out, capacity);
+  return wrap_ == WrapMode::kPingPong ? markers().crossed_ping_pong(from, to, out, capacity)
+                                      : markers().crossed(from, to, out, capacity);
 }
 
 CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std::size_t capacity) const noexcept {
@@ -198,24 +199,31 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
       break;
     case TimingMode::kDuration: {
       const double x = duration_ > 0.0 ? tau / duration_ : 0.0;
-      p.distance = L * ease_value(extras().timing().ease, x);
-      rate = duration_ > 0.0 ? L / duration_ * ease_slope(extras().timing().ease, x) : 0.0;
+      const Ease& ease = extras().timing().ease;
+      p.distance = L * ease_value(ease, x);
+      rate = duration_ > 0.0 ? L / duration_ * ease_slope(ease, x) : 0.0;
       break;
     }
-    case TimingMode::kDistanceKeys:
-      p.distance = std::clamp(extras().timing().distance_keys.value(extras().timing().key_offset + tau), 0.0, L);
-      rate = extras().timing().distance_keys.slope(extras().timing().key_offset + tau);
+    case TimingMode::kDistanceKeys: {
+      const detail::TimingExtras& keys = extras().timing();
+      p.distance = std::clamp(keys.distance_keys.value(keys.key_offset + tau), 0.0, L);
+      rate = keys.distance_keys.slope(keys.key_offset + tau);
       break;
-    case TimingMode::kProfile:
-      p.distance = std::min(extras().timing().profile->distance(tau), L);
-      rate = extras().timing().profile->speed(tau);
+    }
+    case TimingMode::kProfile: {
+      const RailProfile& profile = *extras().timing().profile;
+      p.distance = std::min(profile.distance(tau), L);
+      rate = profile.speed(tau);
       break;
-    case TimingMode::kFollow:
+    }
+    case TimingMode::kFollow: {
       // The track is in rail time; motion time 0 is the target's start. On a closed path the
       // distance is folded onto [0, L) (travel() keeps the unwrapped one).
-      p.distance = std::clamp(extras().timing().follow->path_distance(start_ + tau), 0.0, L);
-      rate = extras().timing().follow->speed(start_ + tau);
+      const FollowTrack& track = *extras().timing().follow;
+      p.distance = std::clamp(track.path_distance(start_ + tau), 0.0, L);
+      rate = track.speed(start_ + tau);
       break;
+    }
   }
   p.at = cursor ? path().locate_distance(p.distance, &cursor->distance) : path().locate_distance(p.distance);
   p.speed = m.moving ? rate * m.direction : 0.0;

@@ -295,16 +295,16 @@ int looked_at_rail(const RawRail& rail, const RailNames& names) {
 std::vector<bool> needed_rails(const std::vector<RawRail>& rails, const RailNames& names,
                                const std::vector<std::size_t>& wanted) {
   std::vector<bool> needed(rails.size(), false);
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> pending;  // needed, their own dependencies not yet marked
   const auto need = [&](int j) {
     if (j < 0 || needed[static_cast<std::size_t>(j)]) return;
     needed[static_cast<std::size_t>(j)] = true;
-    todo.push_back(static_cast<std::size_t>(j));
+    pending.push_back(static_cast<std::size_t>(j));
   };
   for (const std::size_t i : wanted) need(static_cast<int>(i));
-  while (!todo.empty()) {
-    const RawRail& rail = rails[todo.back()];
-    todo.pop_back();
+  while (!pending.empty()) {
+    const RawRail& rail = rails[pending.back()];
+    pending.pop_back();
     need(followed_rail(rail, names));
     need(looked_at_rail(rail, names));
   }
