@@ -6,6 +6,7 @@ add_library(pathrail_tools
   src/continuity.cpp
   src/flatten.cpp
   src/forward_difference.cpp
+  src/path_editor.cpp
   src/subdivision_curve.cpp
   src/svg.cpp
   src/svg_canvas.cpp

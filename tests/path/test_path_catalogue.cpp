@@ -169,9 +169,9 @@ TEST_SUITE("PathCatalogue") {
       CHECK(s.message().find("path \"scattered\"") == 0);
       CHECK(s.message().find("more than " + std::to_string(entries - 1)) != std::string::npos);
 
-      const Result<ArcLengthTable> direct = ArcLengthTable::build(reference.segments(), over.arc_length);
+      const Result<ArcLengthTable> direct = ArcLengthTable::build(reference.segments().to_vector(), over.arc_length);
       CHECK(direct.status().code() == ErrorCode::kLimitExceeded);
-      const ArcLengthTable refused(reference.segments(), over.arc_length);  // the constructor: empty, flagged
+      const ArcLengthTable refused(reference.segments().to_vector(), over.arc_length);  // the constructor: empty, flagged
       CHECK(refused.limit_exceeded());
       CHECK(refused.length() == 0.0);
       std::size_t segment = 7;

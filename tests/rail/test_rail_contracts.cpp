@@ -209,11 +209,11 @@ TEST_SUITE("RailContracts") {
       std::uint64_t hash;
     };
     const Golden golden[] = {
-        {"rmf", 0xda3858bbc321e39aull},
-        {"rmf-loop", 0x13252afa7bd3952cull},
-        {"tangent", 0x2acf5f14629a37d7ull},
-        {"look-at", 0xabb6dae8e420be96ull},
-        {"look-at-rail", 0x0f4eaefa16f087c0ull},
+        {"rmf", 0x196d76f877fcad5bull},
+        {"rmf-loop", 0xad943d130d07f232ull},
+        {"tangent", 0x5c5a14b5331ab406ull},
+        {"look-at", 0x2e2518e4b372b070ull},
+        {"look-at-rail", 0x89eb60170f14ff40ull},
         {"keys", 0x9b8900b967032b96ull},
         {"keys-cubic", 0xc3b0a21c7a567e8dull},
     };

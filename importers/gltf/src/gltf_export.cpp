@@ -234,7 +234,7 @@ struct TranslationKeys {
 Status keyed_translation(const RailExport& rx, TranslationKeys* keys) {
   const BakedPath& path = rx.rail.path();
   const std::vector<double>& knots = path.knots();
-  const std::vector<BezierSegment>& seg = path.segments();
+  const SegmentView seg = path.segments();
   const std::size_t n = seg.size();
   for (double k : knots) keys->times.push_back(rx.start() + (k - knots.front()));
   if (path.kind() == PathKind::kStep) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "detail/arc_length_quadrature.hpp"
 #include "detail/vec_math.hpp"
+#include "path/path_chunk.hpp"
 
 namespace pathrail {
 
@@ -153,199 +155,372 @@ struct Builder {
   }
 };
 
-}  // namespace
 
-ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
-  segment_count_ = segments.size();
+int max_depth_of(const ArcLengthOptions& options) {
   int max_depth = 0;
   while ((1 << (max_depth + 1)) <= std::max(1, options.max_subintervals_per_segment) && max_depth < 30) ++max_depth;
-  std::vector<double> lengths, u0s;
-  std::vector<Fit> fits;
-  std::vector<std::uint32_t> owners;
-  double cumulative = 0.0;
-  // Every segment takes at least one entry, and one segment at most max_subintervals_per_segment,
-  // so checking after each segment keeps the overshoot (and the memory used before refusing) small.
-  const auto refuse = [&](std::size_t entries, std::size_t segments_done) {
-    limit_exceeded_ = true;
-    exceeded_entries_ = entries;
-    exceeded_segments_ = segments_done;
-    starts_.clear();
-    starts_.shrink_to_fit();
-    knot_distances_.assign(1, 0.0);
-    segment_count_ = 0;
-  };
-  if (segments.size() > options.max_table_entries) {
-    refuse(segments.size(), 0);
-    return;
-  }
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const std::size_t before = starts_.size();
-    const Hodograph hodograph(segments[i]);
-    const double estimate = gauss_length(hodograph, 0.0, 1.0);
-    const glm::dvec3 chord = segments[i].p[3] - segments[i].p[0];
-    // The chord is a lower bound of the length that a near-cusp cannot hide from the estimate.
-    const double scale = std::max(estimate, norm(chord));
-    if (!std::isfinite(scale) || !std::isfinite(estimate)) {
-      // Speeds overflow (coordinates beyond about 1e150): no length to integrate, and the adaptive
-      // quadrature would bisect to its depth cap everywhere. Refused like an oversized table.
-      refuse(0, i + 1);
-      non_finite_ = true;
-      return;
-    }
-    if (!(scale > 0.0) || !hodograph.resolved()) {
-      // A segment that does not move (or too small for its speed to be resolved in double): one
-      // empty sub-interval, so lookups land on u = 0.
-      starts_.push_back(cumulative);
-      lengths.push_back(0.0);
-      u0s.push_back(0.0);
-      fits.push_back({{0.0, 0.0, 0.0, 0.0, 0.0}});
-    } else {
-      Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, starts_, lengths, u0s, fits};
-      // The segment's length is integrated on its own, so it does not depend on the tolerance; the
-      // sub-intervals' own lengths agree with it to about 1e-13.
-      const double length = adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0);
-      b.build_segment(length);
-      double s = cumulative;
-      for (std::size_t k = before; k < starts_.size(); ++k) {
-        // The sub-intervals' lengths may sum past `length` (near a zero-speed end, by more than
-        // rounding): clamp, so starts never pass the next knot and lookups stay monotone there.
-        starts_[k] = std::min(s, cumulative + length);
-        s += lengths[k];
-      }
-      max_speed_error_ = std::max(max_speed_error_, b.max_error);
-      cumulative += length;
-    }
-    if (starts_.size() > options.max_table_entries) {
-      refuse(starts_.size(), i + 1);
-      return;
-    }
-    owners.resize(starts_.size(), static_cast<std::uint32_t>(i));
-    (void)before;
-    knot_distances_.push_back(cumulative);
-  }
-  total_ = cumulative;
+  return max_depth;
+}
 
-  entries_.resize(starts_.size());
-  for (std::size_t k = 0; k < starts_.size(); ++k) {
-    Subinterval& e = entries_[k];
-    e.segment = owners[k];
+// Measures one segment on its own: appends its sub-intervals (starts relative to the segment's
+// start) to `entries` and fills the record's length and entry range. False when the speeds
+// overflow (coordinates beyond about 1e150): no length to integrate.
+bool measure_segment(const BezierSegment& segment, const ArcLengthOptions& options, int max_depth,
+                     detail::SegmentRecord* record, std::vector<detail::Subinterval>* entries, double* max_error) {
+  record->curve = segment;
+  record->first_entry = static_cast<std::uint32_t>(entries->size());
+  const Hodograph hodograph(segment);
+  const double estimate = gauss_length(hodograph, 0.0, 1.0);
+  const double chord = norm(segment.p[3] - segment.p[0]);
+  // The chord is a lower bound of the length that a near-cusp cannot hide from the estimate.
+  const double scale = std::max(estimate, chord);
+  if (!std::isfinite(scale) || !std::isfinite(estimate)) return false;
+  if (!(scale > 0.0) || !hodograph.resolved()) {
+    // A segment that does not move (or too small for its speed to be resolved in double): one
+    // empty sub-interval, so lookups land on u = 0.
+    entries->push_back(detail::Subinterval{});
+    record->length = 0.0;
+    record->entry_count = 1;
+    return true;
+  }
+  std::vector<double> starts, lengths, u0s;
+  std::vector<Fit> fits;
+  Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, starts, lengths, u0s, fits};
+  // The segment's length is integrated on its own, so it does not depend on the tolerance; the
+  // sub-intervals' own lengths agree with it to about 1e-13. No curve is shorter than its chord:
+  // a straight segment measures its chord exactly (quadrature alone came an ulp short of it).
+  const double length =
+      std::max(adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0), chord);
+  b.build_segment(length);
+  double s = 0.0;
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    detail::Subinterval e;
+    // The sub-intervals' lengths may sum past `length` (near a zero-speed end, by more than
+    // rounding): clamp, so starts never pass the next knot and lookups stay monotone there.
+    e.start = std::min(s, length);
     e.u0 = u0s[k];
-    const bool last_of_segment = k + 1 == starts_.size() || owners[k + 1] != owners[k];
-    const double u1 = last_of_segment ? 1.0 : u0s[k + 1];
+    const double u1 = k + 1 == lengths.size() ? 1.0 : u0s[k + 1];
     const double du = lengths[k] > 0.0 ? u1 - e.u0 : 0.0;
     e.inv_length = lengths[k] > 0.0 ? 1.0 / lengths[k] : 0.0;
     for (int j = 0; j < 5; ++j) e.c[j] = du * fits[k].a[j];
+    entries->push_back(e);
+    s += lengths[k];
   }
+  record->length = length;
+  record->entry_count = static_cast<std::uint32_t>(lengths.size());
+  *max_error = std::max(*max_error, b.max_error);
+  return true;
+}
 
-  // Bucket b covers distances [b / scale, (b + 1) / scale); it stores the sub-interval holding its start.
-  const std::size_t bucket_count = std::max<std::size_t>(1, starts_.size());
-  buckets_.assign(bucket_count, 0);
-  bucket_scale_ = total_ > 0.0 ? static_cast<double>(bucket_count) / total_ : 0.0;
+// Segments per chunk in a full build, and the size past which an edited chunk is split.
+constexpr std::size_t kChunkSegments = 64;
+constexpr std::size_t kChunkSplit = 2 * kChunkSegments;
+
+// The chunk's own index: its relative distances (a sum over its segments alone) -> entry. Only a
+// starting point for the scan, which compares absolute starts, so it changes no result.
+void index_chunk(detail::PathChunk* chunk) {
+  double rel = 0.0;
+  std::vector<double> starts;
+  starts.reserve(chunk->entries.size());
+  chunk->entry_segment.resize(chunk->entries.size());
+  for (std::size_t j = 0; j < chunk->segments.size(); ++j) {
+    const detail::SegmentRecord& r = chunk->segments[j];
+    for (std::uint32_t k = 0; k < r.entry_count; ++k) {
+      starts.push_back(rel + chunk->entries[r.first_entry + k].start);
+      chunk->entry_segment[r.first_entry + k] = static_cast<std::uint16_t>(j);
+    }
+    rel += r.length;
+  }
+  for (double e : chunk->segment_errors) chunk->max_error = std::max(chunk->max_error, e);
+  const std::size_t count = std::max<std::size_t>(1, starts.size());
+  chunk->buckets.assign(count, 0);
+  chunk->bucket_scale = rel > 0.0 ? static_cast<double>(count) / rel : 0.0;
   std::size_t k = 0;
-  for (std::size_t b = 0; b < bucket_count; ++b) {
-    const double at = static_cast<double>(b) / std::max(bucket_scale_, 1e-300);
-    while (k + 1 < starts_.size() && starts_[k + 1] <= at) ++k;
-    buckets_[b] = static_cast<std::uint32_t>(k);
+  for (std::size_t b = 0; b < count; ++b) {
+    const double at = static_cast<double>(b) / std::max(chunk->bucket_scale, 1e-300);
+    while (k + 1 < starts.size() && starts[k + 1] <= at) ++k;
+    chunk->buckets[b] = static_cast<std::uint32_t>(k);
   }
 }
 
-Result<ArcLengthTable> ArcLengthTable::build(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
-  ArcLengthTable table(segments, options);
-  if (table.non_finite_)
+// Builds the chunk from records copied from elsewhere (with their entries) and segments to measure.
+struct ChunkMaker {
+  const ArcLengthOptions& options;
+  int max_depth;
+  std::size_t* entries_total;
+  std::shared_ptr<detail::PathChunk> chunk = std::make_shared<detail::PathChunk>();
+
+  void copy_record(const detail::PathChunk& from, std::size_t j) {
+    detail::SegmentRecord r = from.segments[j];
+    const std::uint32_t first = r.first_entry;
+    r.first_entry = static_cast<std::uint32_t>(chunk->entries.size());
+    chunk->entries.insert(chunk->entries.end(), from.entries.begin() + first, from.entries.begin() + first + r.entry_count);
+    chunk->segments.push_back(r);
+    chunk->segment_errors.push_back(from.segment_errors[j]);
+    *entries_total += r.entry_count;
+  }
+  bool measure(const BezierSegment& s) {
+    detail::SegmentRecord r;
+    double error = 0.0;
+    if (!measure_segment(s, options, max_depth, &r, &chunk->entries, &error)) return false;
+    chunk->segments.push_back(r);
+    chunk->segment_errors.push_back(error);
+    *entries_total += r.entry_count;
+    return true;
+  }
+  std::shared_ptr<const detail::PathChunk> finish() {
+    chunk->segments.shrink_to_fit();
+    chunk->segment_errors.shrink_to_fit();
+    chunk->entries.shrink_to_fit();
+    index_chunk(chunk.get());
+    std::shared_ptr<const detail::PathChunk> done = std::move(chunk);
+    chunk = std::make_shared<detail::PathChunk>();
+    return done;
+  }
+};
+
+}  // namespace
+
+ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
+  ArcLengthTable empty;
+  Result<ArcLengthTable> built = replaced(empty, 0, 0, segments, options);
+  if (built) {
+    *this = std::move(built).value();
+  } else {
+    *this = ArcLengthTable();
+    limit_exceeded_ = true;
+    non_finite_ = built.status().code() == ErrorCode::kOutOfRange;
+  }
+}
+
+namespace {
+Status refusal(const ArcLengthOptions& options, std::size_t segments, std::size_t entries, std::size_t segments_done,
+               bool non_finite) {
+  if (non_finite)
     return Status(ErrorCode::kOutOfRange, "",
-                  "the length of segment " + std::to_string(table.exceeded_segments_ - 1) + " overflows a double");
-  if (table.limit_exceeded_)
-    return Status(ErrorCode::kLimitExceeded, "",
-                  "the arc-length table needs more than " + std::to_string(options.max_table_entries) +
-                      " entries (ArcLengthOptions::max_table_entries): " +
-                      (table.exceeded_segments_ == 0
-                           ? "at least " + std::to_string(segments.size()) + ", one per segment"
-                           : std::to_string(table.exceeded_entries_) + " after " +
-                                 std::to_string(table.exceeded_segments_) + " of " + std::to_string(segments.size()) +
-                                 " segments"));
-  return table;
+                  "the length of segment " + std::to_string(segments_done - 1) + " overflows a double");
+  return Status(ErrorCode::kLimitExceeded, "",
+                "the arc-length table needs more than " + std::to_string(options.max_table_entries) +
+                    " entries (ArcLengthOptions::max_table_entries): " +
+                    (segments_done == 0 ? "at least " + std::to_string(segments) + ", one per segment"
+                                        : std::to_string(entries) + " after " + std::to_string(segments_done) +
+                                              " of " + std::to_string(segments) + " segments"));
+}
+}  // namespace
+
+Result<ArcLengthTable> ArcLengthTable::build(const std::vector<BezierSegment>& segments, const ArcLengthOptions& options) {
+  return replaced(ArcLengthTable(), 0, 0, segments, options);
+}
+
+Result<ArcLengthTable> ArcLengthTable::replaced(const ArcLengthTable& old, std::size_t first, std::size_t removed,
+                                                const std::vector<BezierSegment>& inserted,
+                                                const ArcLengthOptions& options) {
+  const std::size_t old_count = old.segment_count();
+  if (first > old_count || removed > old_count - first)
+    return Status(ErrorCode::kOutOfRange, "",
+                  "segments " + std::to_string(first) + " + " + std::to_string(removed) + " are past the table's " +
+                      std::to_string(old_count));
+  const std::size_t count = old_count - removed + inserted.size();
+  if (count > options.max_table_entries) return refusal(options, count, count, 0, false);
+  const int max_depth = max_depth_of(options);
+
+  // The old chunks that hold [first, first + removed), or that `first` falls at the end of.
+  std::size_t c_lo = 0, c_hi = 0;  // old chunks [c_lo, c_hi) are rebuilt
+  if (!old.chunks_.empty()) {
+    c_lo = static_cast<std::size_t>(std::upper_bound(old.chunk_first_.begin(), old.chunk_first_.end(), first) -
+                                    old.chunk_first_.begin());
+    c_lo = c_lo == 0 ? 0 : c_lo - 1;
+    const std::size_t last = first + removed;  // the first kept segment after the range
+    c_hi = static_cast<std::size_t>(std::upper_bound(old.chunk_first_.begin(), old.chunk_first_.end(),
+                                                     removed == 0 ? first : last - 1) -
+                                    old.chunk_first_.begin());
+    c_hi = std::max(c_hi, c_lo + 1);
+  }
+  const std::size_t seg_lo = old.chunks_.empty() ? 0 : old.chunk_first_[c_lo];
+  const std::size_t seg_hi = old.chunks_.empty() ? 0 : (c_hi < old.chunks_.size() ? old.chunk_first_[c_hi] : old_count);
+
+  ArcLengthTable t;
+  t.chunks_.reserve(old.chunks_.size() + 2 + inserted.size() / kChunkSegments);
+  t.chunks_.assign(old.chunks_.begin(), old.chunks_.begin() + static_cast<std::ptrdiff_t>(c_lo));
+
+  // The rebuilt run: old segments [seg_lo, first), the inserted ones, old [first + removed, seg_hi).
+  const std::size_t run = (first - seg_lo) + inserted.size() + (seg_hi - first - removed);
+  const std::size_t pieces = std::max<std::size_t>(1, (run + kChunkSegments - 1) / kChunkSegments);
+  const std::size_t per_piece = run <= kChunkSplit ? run : (run + pieces - 1) / pieces;
+  std::size_t entries_total = 0;
+  for (std::size_t c = 0; c < c_lo; ++c) entries_total += old.chunks_[c]->entries.size();
+  ChunkMaker maker{options, max_depth, &entries_total};
+  std::size_t in_piece = 0;
+  const auto flush_if_full = [&] {
+    if (++in_piece == per_piece) {
+      t.chunks_.push_back(maker.finish());
+      in_piece = 0;
+    }
+  };
+  const auto copy_old = [&](std::size_t segment) {
+    const std::size_t c = static_cast<std::size_t>(
+        std::upper_bound(old.chunk_first_.begin(), old.chunk_first_.end(), segment) - old.chunk_first_.begin() - 1);
+    maker.copy_record(*old.chunks_[c], segment - old.chunk_first_[c]);
+    flush_if_full();
+  };
+  for (std::size_t i = seg_lo; i < first; ++i) copy_old(i);
+  for (std::size_t i = 0; i < inserted.size(); ++i) {
+    if (!maker.measure(inserted[i])) return refusal(options, count, 0, first + i + 1, true);
+    if (entries_total > options.max_table_entries) return refusal(options, count, entries_total, first + i + 1, false);
+    flush_if_full();
+  }
+  for (std::size_t i = first + removed; i < seg_hi; ++i) copy_old(i);
+  if (in_piece > 0) t.chunks_.push_back(maker.finish());
+  t.chunks_.insert(t.chunks_.end(), old.chunks_.begin() + static_cast<std::ptrdiff_t>(c_hi), old.chunks_.end());
+  if (count == 0) t.chunks_.clear();
+
+  // Indices and prefixes: what does not depend on the changed segments is copied.
+  t.chunk_first_.resize(t.chunks_.size());
+  t.records_.reserve(count);
+  t.records_.assign(old.records_.begin(), old.records_.begin() + static_cast<std::ptrdiff_t>(seg_lo));
+  std::size_t next = 0;
+  for (std::size_t c = 0; c < t.chunks_.size(); ++c) {
+    t.chunk_first_[c] = static_cast<std::uint32_t>(next);
+    next += t.chunks_[c]->segments.size();
+  }
+  for (std::size_t c = c_lo; c < t.chunks_.size(); ++c)
+    for (const detail::SegmentRecord& r : t.chunks_[c]->segments) t.records_.push_back(&r);
+  t.knot_distances_.resize(count + 1);
+  std::copy(old.knot_distances_.begin(), old.knot_distances_.begin() + static_cast<std::ptrdiff_t>(first + 1),
+            t.knot_distances_.begin());
+  // One prefix sum in segment order, from the first changed segment: the same additions as a full build.
+  double cumulative = t.knot_distances_[first];
+  for (std::size_t i = first; i < count; ++i) {
+    cumulative += t.records_[i]->length;
+    t.knot_distances_[i + 1] = cumulative;
+  }
+  t.total_ = cumulative;
+  if (!std::isfinite(t.total_)) return refusal(options, count, 0, count, true);
+  for (const auto& chunk : t.chunks_) {
+    t.subinterval_count_ += chunk->entries.size();
+    t.max_speed_error_ = std::max(t.max_speed_error_, chunk->max_error);
+  }
+  if (t.subinterval_count_ > options.max_table_entries)
+    return refusal(options, count, t.subinterval_count_, count, false);
+  t.index_chunks();
+  return t;
+}
+
+void ArcLengthTable::index_chunks() {
+  // Bucket b covers distances [b / scale, (b + 1) / scale); it stores the chunk holding its start.
+  const std::size_t count = std::max<std::size_t>(1, 2 * chunks_.size());
+  chunk_buckets_.assign(count, 0);
+  bucket_scale_ = total_ > 0.0 ? static_cast<double>(count) / total_ : 0.0;
+  std::size_t c = 0;
+  for (std::size_t b = 0; b < count; ++b) {
+    const double at = static_cast<double>(b) / std::max(bucket_scale_, 1e-300);
+    while (c + 1 < chunks_.size() && knot_distances_[chunk_first_[c + 1]] <= at) ++c;
+    chunk_buckets_[b] = static_cast<std::uint32_t>(c);
+  }
+}
+
+bool ArcLengthTable::shares_chunk(std::size_t c, const ArcLengthTable& other, std::size_t d) const noexcept {
+  return c < chunks_.size() && d < other.chunks_.size() && chunks_[c] == other.chunks_[d];
 }
 
 std::size_t ArcLengthTable::memory_bytes() const noexcept {
-  return starts_.size() * sizeof(double) + entries_.size() * sizeof(Subinterval) + buckets_.size() * sizeof(std::uint32_t);
+  std::size_t bytes = records_.capacity() * sizeof(void*) + knot_distances_.capacity() * sizeof(double) +
+                      chunks_.capacity() * (sizeof(chunks_[0]) + sizeof(std::uint32_t)) +
+                      chunk_buckets_.capacity() * sizeof(std::uint32_t);
+  for (const auto& chunk : chunks_) bytes += chunk->memory_bytes();
+  return bytes;
 }
 
-std::size_t ArcLengthTable::find(double distance, std::size_t hint) const noexcept {
-  std::size_t i = hint;
-  const std::size_t n = starts_.size();
-  while (i + 1 < n && starts_[i + 1] <= distance) ++i;
-  return i;
+double ArcLengthTable::entry_start(std::size_t chunk, std::size_t entry) const noexcept {
+  const detail::PathChunk& c = *chunks_[chunk];
+  return knot_distances_[chunk_first_[chunk] + c.entry_segment[entry]] + c.entries[entry].start;
 }
 
-void ArcLengthTable::evaluate(std::size_t index, double distance, std::size_t* segment, double* u) const noexcept {
-  const Subinterval& e = entries_[index];
-  *segment = e.segment;
-  double sigma = (distance - starts_[index]) * e.inv_length;
+// The last sub-interval of the chunk whose absolute start is <= distance, from a nearby one.
+ArcLengthTable::Where ArcLengthTable::scan(double distance, Where at) const noexcept {
+  const std::size_t n = chunks_[at.chunk]->entries.size();
+  while (at.entry > 0 && entry_start(at.chunk, at.entry) > distance) --at.entry;
+  while (at.entry + 1 < n && entry_start(at.chunk, at.entry + 1) <= distance) ++at.entry;
+  return at;
+}
+
+// Distance in (0, length()) -> chunk (top index) -> sub-interval (the chunk's index) -> scan.
+ArcLengthTable::Where ArcLengthTable::seed(double distance) const noexcept {
+  const double scaled = distance * bucket_scale_;
+  std::size_t c = chunk_buckets_[scaled < static_cast<double>(chunk_buckets_.size())
+                                     ? static_cast<std::size_t>(scaled)
+                                     : chunk_buckets_.size() - 1];
+  while (c + 1 < chunks_.size() && knot_distances_[chunk_first_[c + 1]] <= distance) ++c;
+  const detail::PathChunk& chunk = *chunks_[c];
+  const double local = (distance - knot_distances_[chunk_first_[c]]) * chunk.bucket_scale;
+  const std::size_t b = local < static_cast<double>(chunk.buckets.size()) ? static_cast<std::size_t>(std::max(local, 0.0))
+                                                                         : chunk.buckets.size() - 1;
+  return scan(distance, {c, chunk.buckets[b]});
+}
+
+void ArcLengthTable::evaluate(Where at, double distance, std::size_t* segment, double* u) const noexcept {
+  const detail::PathChunk& chunk = *chunks_[at.chunk];
+  const std::size_t local = chunk.entry_segment[at.entry];
+  const detail::SegmentRecord& r = chunk.segments[local];
+  const detail::Subinterval& e = chunk.entries[at.entry];
+  *segment = chunk_first_[at.chunk] + local;
+  double sigma = (distance - (knot_distances_[*segment] + e.start)) * e.inv_length;
   sigma = std::clamp(sigma, 0.0, 1.0);
   const double* c = e.c;
-  double value = e.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
+  const double value = e.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
   // Never past the next sub-interval's start (rounding), so u is monotone in distance.
-  const bool last_of_segment = index + 1 == entries_.size() || entries_[index + 1].segment != e.segment;
-  const double upper = last_of_segment ? 1.0 : entries_[index + 1].u0;
+  const bool last_of_segment = at.entry + 1 == r.first_entry + r.entry_count;
+  const double upper = last_of_segment ? 1.0 : chunk.entries[at.entry + 1].u0;
   *u = std::clamp(value, e.u0, upper);
 }
 
 void ArcLengthTable::locate(double distance, std::size_t* segment, double* u) const noexcept {
-  if (starts_.empty()) {
-    *segment = 0;
-    *u = 0.0;
-    return;
-  }
-  if (!(distance > 0.0)) {  // also NaN
+  if (chunks_.empty() || !(distance > 0.0)) {  // also NaN
     *segment = 0;
     *u = 0.0;
     return;
   }
   if (distance >= total_) {
-    *segment = segment_count_ - 1;
+    *segment = records_.size() - 1;
     *u = 1.0;
     return;
   }
-  const double scaled = distance * bucket_scale_;
-  std::size_t b = scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1;
-  evaluate(find(distance, buckets_[b]), distance, segment, u);
+  evaluate(seed(distance), distance, segment, u);
 }
 
 void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t* segment, double* u) const noexcept {
-  const std::size_t n = starts_.size();
-  if (n == 0 || !(distance > 0.0) || distance >= total_) {
+  if (chunks_.empty() || !(distance > 0.0) || distance >= total_) {
     locate(distance, segment, u);
     return;
   }
-  std::size_t i = cursor->subinterval;
-  if (i >= n || starts_[i] > distance) {
-    const double scaled = distance * bucket_scale_;
-    i = buckets_[scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1];
-  }
-  i = find(distance, i);
-  cursor->subinterval = static_cast<std::uint32_t>(i);
-  evaluate(i, distance, segment, u);
+  Where at{cursor->chunk, cursor->subinterval};
+  const bool fits = at.chunk < chunks_.size() && at.entry < chunks_[at.chunk]->entries.size() &&
+                    entry_start(at.chunk, at.entry) <= distance &&
+                    (at.chunk + 1 == chunks_.size() || distance < knot_distances_[chunk_first_[at.chunk + 1]]);
+  at = fits ? scan(distance, at) : seed(distance);
+  cursor->chunk = static_cast<std::uint32_t>(at.chunk);
+  cursor->subinterval = static_cast<std::uint32_t>(at.entry);
+  evaluate(at, distance, segment, u);
 }
 
-void ArcLengthTable::locate_exact(double distance, const std::vector<BezierSegment>& segments, std::size_t* segment,
-                                  double* u) const noexcept {
-  if (starts_.empty() || !(distance > 0.0) || distance >= total_) {
+void ArcLengthTable::locate_exact(double distance, std::size_t* segment, double* u) const noexcept {
+  if (chunks_.empty() || !(distance > 0.0) || distance >= total_) {
     locate(distance, segment, u);
     return;
   }
-  const double scaled = distance * bucket_scale_;
-  const std::size_t b = scaled < static_cast<double>(buckets_.size()) ? static_cast<std::size_t>(scaled) : buckets_.size() - 1;
-  const std::size_t index = find(distance, buckets_[b]);
-  evaluate(index, distance, segment, u);
-  const Subinterval& e = entries_[index];
+  const Where at = seed(distance);
+  evaluate(at, distance, segment, u);
+  const detail::PathChunk& chunk = *chunks_[at.chunk];
+  const detail::Subinterval& e = chunk.entries[at.entry];
   if (e.inv_length == 0.0) return;
-  const Hodograph h(segments[e.segment]);
-  const bool last_of_segment = index + 1 == entries_.size() || entries_[index + 1].segment != e.segment;
-  const double upper = last_of_segment ? 1.0 : entries_[index + 1].u0;
+  const detail::SegmentRecord& r = chunk.segments[chunk.entry_segment[at.entry]];
+  const Hodograph h(r.curve);
+  const bool last_of_segment = at.entry + 1 == r.first_entry + r.entry_count;
+  const double upper = last_of_segment ? 1.0 : chunk.entries[at.entry + 1].u0;
   // One Newton step on f(u) = length(u0, u) - (distance - start), kept inside [u0, upper]. The
   // span is one short sub-interval where the speed is smooth, so 10-point Gauss-Legendre is exact
   // to rounding there.
-  const double f = gauss_length(h, e.u0, *u) - (distance - starts_[index]);
+  const double f = gauss_length(h, e.u0, *u) - (distance - (knot_distances_[*segment] + e.start));
   const double v = h.speed(*u);
   if (v > 0.0) *u = std::clamp(*u - f / v, e.u0, upper);
 }

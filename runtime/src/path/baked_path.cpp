@@ -46,13 +46,13 @@ glm::dvec3 segment_direction(const BezierSegment& s, double u) {
 }  // namespace
 
 glm::dvec3 BakedPath::start_point() const noexcept {
-  return segments_.empty() ? final_value_ : segments_.front().p[0];
+  return (arc_.segment_count() == 0) ? final_value_ : arc_.segment(0).p[0];
 }
 
 glm::dvec3 BakedPath::end_point() const noexcept { return final_value_; }
 
 SegmentLocation BakedPath::locate_time(double time) const noexcept {
-  const std::size_t n = segments_.size();
+  const std::size_t n = arc_.segment_count();
   if (n == 0) return {};
   const double first = knots_.front();
   const double last = knots_.back();
@@ -73,7 +73,7 @@ SegmentLocation BakedPath::locate_time(double time) const noexcept {
 }
 
 SegmentLocation BakedPath::locate_param(double param) const noexcept {
-  const std::size_t n = segments_.size();
+  const std::size_t n = arc_.segment_count();
   if (n == 0) return {};
   const double count = static_cast<double>(n);
   if (std::isnan(param)) param = 0.0;
@@ -113,34 +113,34 @@ SegmentLocation BakedPath::locate_distance_exact(double distance) const noexcept
   const double total = length();
   if (closed_ && total > 0.0) distance = std::isfinite(distance) ? wrap_into(distance, 0.0, total) : 0.0;
   SegmentLocation at;
-  arc_.locate_exact(distance, segments_, &at.segment, &at.u);
+  arc_.locate_exact(distance, &at.segment, &at.u);
   return at;
 }
 
 double BakedPath::distance_of(SegmentLocation at) const noexcept {
-  if (segments_.empty()) return 0.0;
+  if ((arc_.segment_count() == 0)) return 0.0;
   const std::vector<double>& knots = arc_.knot_distances();
   if (at.u <= 0.0) return knots[at.segment];
   if (at.u >= 1.0) return knots[at.segment + 1];
   if (kind_ == PathKind::kStep) return knots[at.segment];
-  const double partial = detail::segment_arc_length(segments_[at.segment], 1e-13, 0.0, at.u);
+  const double partial = detail::segment_arc_length(arc_.segment(at.segment), 1e-13, 0.0, at.u);
   return std::min(knots[at.segment] + partial, knots[at.segment + 1]);
 }
 
 glm::dvec3 BakedPath::unit_tangent(SegmentLocation at) const noexcept {
-  const std::size_t n = segments_.size();
+  const std::size_t n = arc_.segment_count();
   if (n == 0 || kind_ == PathKind::kStep) return glm::dvec3(0.0);
-  glm::dvec3 t = segment_direction(segments_[at.segment], at.u);
+  glm::dvec3 t = segment_direction(arc_.segment(at.segment), at.u);
   if (t != glm::dvec3(0.0)) return t;
   // A segment that does not move: borrow the direction from the nearest segment that does, ahead
   // first (wrapping on a closed path), then behind.
   for (std::size_t k = 1; k < n; ++k) {
     if (at.segment + k < n || closed_) {
-      t = segment_direction(segments_[(at.segment + k) % n], 0.0);
+      t = segment_direction(arc_.segment((at.segment + k) % n), 0.0);
       if (t != glm::dvec3(0.0)) return t;
     }
     if (at.segment >= k || closed_) {
-      t = segment_direction(segments_[(at.segment + n - k) % n], 1.0);
+      t = segment_direction(arc_.segment((at.segment + n - k) % n), 1.0);
       if (t != glm::dvec3(0.0)) return t;
     }
   }
@@ -163,7 +163,7 @@ PathPoint BakedPath::evaluate_distance(double distance) const noexcept {
 }
 
 double BakedPath::time_of(SegmentLocation at) const noexcept {
-  if (segments_.empty()) return knots_.front();
+  if ((arc_.segment_count() == 0)) return knots_.front();
   const double a = knots_[at.segment];
   const double b = knots_[at.segment + 1];
   if (at.u >= 1.0) return b;
@@ -171,24 +171,24 @@ double BakedPath::time_of(SegmentLocation at) const noexcept {
 }
 
 glm::dvec3 BakedPath::position(SegmentLocation at) const noexcept {
-  const std::size_t n = segments_.size();
+  const std::size_t n = arc_.segment_count();
   if (n == 0) return final_value_;
   PATHRAIL_ASSERT(at.segment < n, "segment index out of range");
   if (kind_ == PathKind::kStep) {
-    if (at.u >= 1.0) return at.segment + 1 < n ? segments_[at.segment + 1].p[0] : final_value_;
-    return segments_[at.segment].p[0];
+    if (at.u >= 1.0) return at.segment + 1 < n ? arc_.segment(at.segment + 1).p[0] : final_value_;
+    return arc_.segment(at.segment).p[0];
   }
-  return evaluate(segments_[at.segment], at.u);
+  return evaluate(arc_.segment(at.segment), at.u);
 }
 
 SegmentDerivatives BakedPath::derivatives(SegmentLocation at) const noexcept {
-  if (segments_.empty() || kind_ == PathKind::kStep) {
+  if ((arc_.segment_count() == 0) || kind_ == PathKind::kStep) {
     SegmentDerivatives d;
     d.position = position(at);
     return d;
   }
-  PATHRAIL_ASSERT(at.segment < segments_.size(), "segment index out of range");
-  return evaluate_derivatives(segments_[at.segment], at.u);
+  PATHRAIL_ASSERT(at.segment < arc_.segment_count(), "segment index out of range");
+  return evaluate_derivatives(arc_.segment(at.segment), at.u);
 }
 
 PathPoint BakedPath::evaluate_param(double param) const noexcept {
@@ -199,7 +199,7 @@ PathPoint BakedPath::evaluate_param(double param) const noexcept {
 PathPoint BakedPath::evaluate_time(double time) const noexcept {
   const SegmentLocation at = locate_time(time);
   const SegmentDerivatives d = derivatives(at);
-  if (segments_.empty()) return {d.position, d.d1, d.d2, d.d3};
+  if ((arc_.segment_count() == 0)) return {d.position, d.d1, d.d2, d.d3};
   const double k = 1.0 / (knots_[at.segment + 1] - knots_[at.segment]);  // du/dt
   // Zero stays zero: a step path's derivatives over a denormal time step (k = inf) are 0, not NaN.
   // (For the other kinds build_path refuses time steps whose derivatives would overflow.)

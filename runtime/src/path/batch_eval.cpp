@@ -13,7 +13,7 @@ PowerBasisPath<T>::PowerBasisPath(const std::vector<BezierSegment>& segments) {
 }
 
 template <typename T>
-PowerBasisPath<T>::PowerBasisPath(const BakedPath& path) : PowerBasisPath(path.segments()) {}
+PowerBasisPath<T>::PowerBasisPath(const BakedPath& path) : PowerBasisPath(path.segments().to_vector()) {}
 
 // Only the constructors are out of line; evaluation stays inline so it takes the caller's flags.
 template PowerBasisPath<float>::PowerBasisPath(const std::vector<BezierSegment>&);

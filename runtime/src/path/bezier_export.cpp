@@ -8,7 +8,7 @@ RawPath to_bezier_path(const BakedPath& path) {
   raw.closed = path.closed();
   raw.dimensions = path.dimensions();
   if (path.has_times()) raw.times = path.knots();
-  const std::vector<BezierSegment>& segments = path.segments();
+  const SegmentView segments = path.segments();
   if (path.kind() == PathKind::kStep) {
     raw.kind = PathKind::kStep;
     for (const BezierSegment& s : segments) raw.points.push_back(s.p[0]);

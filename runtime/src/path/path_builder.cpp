@@ -41,10 +41,20 @@ Status check_time_step(const BezierSegment& s, double dt, std::size_t end_key) {
 class PathBuilderAccess {
  public:
   static Result<BakedPath> make(const RawPath& raw, std::vector<BezierSegment> segments, std::vector<double> knots,
-                                glm::dvec3 final_value, const BuildOptions& options) {
+                                const BuildOptions& options) {
     // The table is the one part whose size the points alone do not bound (up to
     // max_subintervals_per_segment per segment), so it is built first and may refuse.
-    Result<ArcLengthTable> arc = ArcLengthTable::build(segments, options.arc_length);
+    return finish(raw, ArcLengthTable::build(segments, options.arc_length), std::move(knots));
+  }
+
+  static Result<BakedPath> rebuild(const BakedPath& old, const RawPath& raw, std::vector<BezierSegment> changed,
+                                   SegmentChange change, std::vector<double> knots, const BuildOptions& options) {
+    return finish(raw, ArcLengthTable::replaced(old.arc_, change.first, change.removed, changed, options.arc_length),
+                  std::move(knots));
+  }
+
+ private:
+  static Result<BakedPath> finish(const RawPath& raw, Result<ArcLengthTable> arc, std::vector<double> knots) {
     if (!arc) return Status(arc.status().code(), "", "path \"" + raw.name + "\": " + arc.status().message());
     // Control points up to DBL_MAX are finite, but speeds (square roots of sums of squares) overflow
     // from about 1e154: the length then is not finite and no distance could be located.
@@ -59,10 +69,11 @@ class PathBuilderAccess {
     path.closed_ = raw.closed;
     path.has_times_ = !raw.times.empty();
     path.dimensions_ = raw.dimensions;
-    path.final_value_ = final_value;
+    const std::size_t n = arc->segment_count();
+    path.final_value_ = raw.closed ? raw.points.front() : raw.points.back();
+    if (n > 0 && raw.kind != PathKind::kStep) path.final_value_ = arc->segment(n - 1).p[3];
     // Step segments are constant, so their table is all zero lengths: a step path does not travel.
     path.arc_ = std::move(arc).value();
-    path.segments_ = std::move(segments);
     path.knots_ = std::move(knots);
     return path;
   }
@@ -102,202 +113,186 @@ double knot_spacing(const glm::dvec3& a, const glm::dvec3& b, double alpha) {
   return std::pow(d2, 0.5 * alpha);
 }
 
-// The points and knots of a Catmull-Rom rule, extended by one entry at each end, so that entry
-// e + 1 is point e for e in -1 .. n + 1 (n = number of segments). Tangent at each point 0 .. n.
-struct ExtendedKnots {
-  std::vector<glm::dvec3> points;  // n + 3 entries
-  std::vector<double> knots;       // n + 3 entries
+// The Catmull-Rom rule (and Hermite with omitted tangents) read locally: segment i depends on
+// points i - 1 .. i + 2 (phantoms past open ends) and the knot spacings between them only, so a
+// path edited at one point re-bakes just the segments near it, bit for bit as a full build does.
+// Extended index e runs over -1 .. n + 1 (n = number of segments); point e for 0 <= e <= n.
+struct CatmullRomRule {
+  const RawPath& raw;
+  double alpha;
+  std::size_t count, n;
+
+  CatmullRomRule(const RawPath& r, double a)
+      : raw(r), alpha(a), count(r.points.size()), n(r.closed ? r.points.size() : r.points.size() - 1) {}
+
+  glm::dvec3 point(std::ptrdiff_t e) const {
+    const std::vector<glm::dvec3>& p = raw.points;
+    if (e >= 0 && static_cast<std::size_t>(e) <= n) return p[static_cast<std::size_t>(e) % count];
+    if (raw.closed) return e < 0 ? p[count - 1] : p[1 % count];
+    const bool reflect = raw.ends == EndMode::kReflect;
+    if (e < 0) return reflect ? 2.0 * p[0] - p[1] : p[0];
+    return reflect ? 2.0 * p[n] - p[n - 1] : p[n];
+  }
+  // Knot difference from e to e + 1, e in -1 .. n. Phantom intervals mirror the neighbouring one
+  // (periodically on a closed path): mirroring, not |phantom - p0|^alpha, keeps clamped ends
+  // (phantom == p0) from giving a zero spacing.
+  double spacing(std::ptrdiff_t e) const {
+    if (e < 0) return spacing(raw.closed ? static_cast<std::ptrdiff_t>(n) - 1 : 0);
+    if (static_cast<std::size_t>(e) >= n) return spacing(raw.closed ? 0 : static_cast<std::ptrdiff_t>(n) - 1);
+    const std::size_t i = static_cast<std::size_t>(e);
+    if (!raw.times.empty()) return raw.times[i + 1] - raw.times[i];
+    return knot_spacing(point(e), point(e + 1), alpha);
+  }
+  // Tangent (per unit of knot parameter) at point e by the non-uniform Catmull-Rom rule
+  // (Barry-Goldman; Yuksel, Schaefer, Keyser 2011), times 2 s, with d0, d1 the spacings before and after:
+  //   m = (p_e - p_e-1)/d0 - (p_e+1 - p_e-1)/(d0 + d1) + (p_e+1 - p_e)/d1.
+  // With uniform knots it is (p_e+1 - p_e-1)/2, so 2 s m = s (p_e+1 - p_e-1), the notes' rule.
+  glm::dvec3 tangent(std::ptrdiff_t e, double d0, double d1) const {
+    const glm::dvec3 p0 = point(e - 1), p1 = point(e), p2 = point(e + 1);
+    const glm::dvec3 t = (p1 - p0) / d0 - (p2 - p0) / (d0 + d1) + (p2 - p1) / d1;
+    return (2.0 * raw.tension) * t;
+  }
+  BezierSegment segment(std::size_t i) const {
+    const std::ptrdiff_t e = static_cast<std::ptrdiff_t>(i);
+    const double before = spacing(e - 1), span = spacing(e), after = spacing(e + 1);
+    return hermite_to_bezier(point(e), point(e + 1), span * tangent(e, before, span),
+                             span * tangent(e + 1, span, after));
+  }
 };
 
-ExtendedKnots extend_for_catmull_rom(const RawPath& raw, double alpha) {
-  const std::vector<glm::dvec3>& p = raw.points;
-  const std::size_t count = p.size();
-  const std::size_t n = raw.closed ? count : count - 1;
-  ExtendedKnots ext;
-  ext.points.resize(n + 3);
-  for (std::size_t e = 0; e <= n; ++e) ext.points[e + 1] = p[e % count];
-  if (raw.closed) {
-    ext.points[0] = p[count - 1];
-    ext.points[n + 2] = p[1 % count];
-  } else if (raw.ends == EndMode::kReflect) {
-    ext.points[0] = 2.0 * p[0] - p[1];
-    ext.points[n + 2] = 2.0 * p[n] - p[n - 1];
-  } else {
-    ext.points[0] = p[0];
-    ext.points[n + 2] = p[n];
-  }
-  ext.knots.resize(n + 3);
-  if (!raw.times.empty()) {
-    for (std::size_t e = 0; e <= n; ++e) ext.knots[e + 1] = raw.times[e];
-  } else {
-    ext.knots[1] = 0.0;
-    for (std::size_t e = 1; e <= n; ++e)
-      ext.knots[e + 1] = ext.knots[e] + knot_spacing(ext.points[e], ext.points[e + 1], alpha);
-  }
-  // Phantom knots mirror the neighbouring interval (periodically on a closed path). Mirroring, not
-  // |phantom - p0|^alpha, keeps clamped ends (phantom == p0) from giving a zero spacing.
-  const double first = raw.closed ? ext.knots[n + 1] - ext.knots[n] : ext.knots[2] - ext.knots[1];
-  const double last = raw.closed ? ext.knots[2] - ext.knots[1] : ext.knots[n + 1] - ext.knots[n];
-  ext.knots[0] = ext.knots[1] - first;
-  ext.knots[n + 2] = ext.knots[n + 1] + last;
-  return ext;
-}
-
-// Tangents (per unit of knot parameter) at points 0 .. n by the non-uniform Catmull-Rom rule
-// (Barry-Goldman; Yuksel, Schaefer, Keyser 2011), times 2 s:
-//   m_i = (p_i - p_i-1)/(t_i - t_i-1) - (p_i+1 - p_i-1)/(t_i+1 - t_i-1) + (p_i+1 - p_i)/(t_i+1 - t_i).
-// With uniform knots it is (p_i+1 - p_i-1)/2, so 2 s m_i = s (p_i+1 - p_i-1), the notes' rule.
-std::vector<glm::dvec3> catmull_rom_tangents(const ExtendedKnots& ext, double tension) {
-  const std::size_t n = ext.points.size() - 3;
-  std::vector<glm::dvec3> m(n + 1);
-  for (std::size_t i = 0; i <= n; ++i) {
-    const glm::dvec3& p0 = ext.points[i];
-    const glm::dvec3& p1 = ext.points[i + 1];
-    const glm::dvec3& p2 = ext.points[i + 2];
-    const double t0 = ext.knots[i], t1 = ext.knots[i + 1], t2 = ext.knots[i + 2];
-    const glm::dvec3 tangent = (p1 - p0) / (t1 - t0) - (p2 - p0) / (t2 - t0) + (p2 - p1) / (t2 - t1);
-    m[i] = (2.0 * tension) * tangent;
-  }
-  return m;
-}
-
-std::vector<BezierSegment> build_catmull_rom(const RawPath& raw, double alpha) {
-  const ExtendedKnots ext = extend_for_catmull_rom(raw, alpha);
-  const std::vector<glm::dvec3> m = catmull_rom_tangents(ext, raw.tension);
-  const std::size_t n = m.size() - 1;
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double span = ext.knots[i + 2] - ext.knots[i + 1];
-    segments[i] = hermite_to_bezier(ext.points[i + 1], ext.points[i + 2], span * m[i], span * m[i + 1]);
-  }
-  return segments;
-}
-
-std::vector<BezierSegment> build_hermite(const RawPath& raw) {
+BezierSegment hermite_segment(const RawPath& raw, std::size_t i) {
   const bool single = !raw.tangents.empty();
-  const bool pair = !raw.in_tangents.empty();
-  if (!single && !pair) {
-    // Omitted tangents follow the Catmull-Rom rule with uniform knots (or the times as knots).
-    return build_catmull_rom(raw, 0.0);
-  }
   const std::size_t count = raw.points.size();
-  const std::size_t n = raw.closed ? count : count - 1;
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % count;
-    const double span = raw.times.empty() ? 1.0 : raw.times[i + 1] - raw.times[i];
-    const glm::dvec3 out = single ? raw.tangents[i] : raw.out_tangents[i];
-    const glm::dvec3 in = single ? raw.tangents[j] : raw.in_tangents[j];
-    segments[i] = hermite_to_bezier(raw.points[i], raw.points[j], span * out, span * in);
-  }
-  return segments;
+  const std::size_t j = (i + 1) % count;
+  const double span = raw.times.empty() ? 1.0 : raw.times[i + 1] - raw.times[i];
+  const glm::dvec3 out = single ? raw.tangents[i] : raw.out_tangents[i];
+  const glm::dvec3 in = single ? raw.tangents[j] : raw.in_tangents[j];
+  return hermite_to_bezier(raw.points[i], raw.points[j], span * out, span * in);
 }
 
-std::vector<BezierSegment> build_bezier(const RawPath& raw) {
-  const std::size_t count = raw.points.size();
-  const std::size_t n = raw.segment_count();
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < 4; ++k) segments[i].p[k] = raw.points[(3 * i + k) % count];
-  return segments;
+BezierSegment bezier_segment(const RawPath& raw, std::size_t i) {
+  BezierSegment s;
+  for (std::size_t k = 0; k < 4; ++k) s.p[k] = raw.points[(3 * i + k) % raw.points.size()];
+  return s;
 }
 
-std::vector<BezierSegment> build_bspline(const RawPath& raw) {
-  const std::vector<glm::dvec3>& p = raw.points;
-  const std::size_t count = p.size();
-  const std::size_t n = raw.closed ? count : count - 1;
-  // Control points with one phantom at each end: ctrl[e + 1] is point e for e = -1 .. n + 1.
-  std::vector<glm::dvec3> ctrl(n + 3);
-  for (std::size_t e = 0; e <= n; ++e) ctrl[e + 1] = p[e % count];
-  if (raw.closed) {
-    ctrl[0] = p[count - 1];
-    ctrl[n + 2] = p[1 % count];
-  } else {
-    ctrl[0] = 2.0 * p[0] - p[1];
-    ctrl[n + 2] = 2.0 * p[n] - p[n - 1];
+// Uniform cubic B-spline: segment i from control points i - 1 .. i + 2, one reflected phantom at
+// each open end. Knot points (p_i-1 + 4 p_i + p_i+1) / 6 are computed from the same three points
+// wherever they are needed, so joins are bit-exact.
+struct BSplineRule {
+  const RawPath& raw;
+  std::size_t count, n;
+  explicit BSplineRule(const RawPath& r)
+      : raw(r), count(r.points.size()), n(r.closed ? r.points.size() : r.points.size() - 1) {}
+  glm::dvec3 control(std::ptrdiff_t e) const {
+    const std::vector<glm::dvec3>& p = raw.points;
+    if (e >= 0 && static_cast<std::size_t>(e) <= n) return p[static_cast<std::size_t>(e) % count];
+    if (raw.closed) return e < 0 ? p[count - 1] : p[1 % count];
+    return e < 0 ? 2.0 * p[0] - p[1] : 2.0 * p[n] - p[n - 1];
   }
-  // Knot points (p_i-1 + 4 p_i + p_i+1) / 6, computed once so joins are bit-exact.
-  std::vector<glm::dvec3> knot_points(n + 1);
-  for (std::size_t i = 0; i <= n; ++i) knot_points[i] = (ctrl[i] + 4.0 * ctrl[i + 1] + ctrl[i + 2]) / 6.0;
-  if (!raw.closed) {
-    knot_points[0] = p[0];  // exactly, as the reflected phantoms make it in exact arithmetic
-    knot_points[n] = p[n];
-  } else {
-    knot_points[n] = knot_points[0];
+  glm::dvec3 knot_point(std::size_t e) const {
+    if (!raw.closed && e == 0) return raw.points[0];  // exactly, as the reflected phantoms make it in exact arithmetic
+    if (!raw.closed && e == n) return raw.points[n];
+    if (raw.closed && e == n) e = 0;
+    const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(e);
+    return (control(k - 1) + 4.0 * control(k) + control(k + 1)) / 6.0;
   }
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3& a = ctrl[i + 1];
-    const glm::dvec3& b = ctrl[i + 2];
-    segments[i].p = {knot_points[i], (2.0 * a + b) / 3.0, (a + 2.0 * b) / 3.0, knot_points[i + 1]};
+  BezierSegment segment(std::size_t i) const {
+    const glm::dvec3 a = control(static_cast<std::ptrdiff_t>(i)), b = control(static_cast<std::ptrdiff_t>(i) + 1);
+    BezierSegment s;
+    s.p = {knot_point(i), (2.0 * a + b) / 3.0, (a + 2.0 * b) / 3.0, knot_point(i + 1)};
+    return s;
   }
-  return segments;
+};
+
+BezierSegment linear_segment(const RawPath& raw, std::size_t i) {
+  const glm::dvec3& a = raw.points[i];
+  const glm::dvec3& b = raw.points[(i + 1) % raw.points.size()];
+  BezierSegment s;
+  s.p = {a, a + (b - a) / 3.0, b + (a - b) / 3.0, b};
+  return s;
 }
 
-std::vector<BezierSegment> build_linear(const RawPath& raw) {
-  const std::size_t count = raw.points.size();
-  const std::size_t n = raw.closed ? count : count - 1;
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3& a = raw.points[i];
-    const glm::dvec3& b = raw.points[(i + 1) % count];
-    segments[i].p = {a, a + (b - a) / 3.0, b + (a - b) / 3.0, b};
-  }
-  return segments;
+BezierSegment step_segment(const RawPath& raw, std::size_t i) {
+  const glm::dvec3& v = raw.points[i];
+  BezierSegment s;
+  s.p = {v, v, v, v};
+  return s;
 }
 
-std::vector<BezierSegment> build_step(const RawPath& raw) {
-  const std::size_t n = raw.segment_count();
-  std::vector<BezierSegment> segments(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3& v = raw.points[i];
-    segments[i].p = {v, v, v, v};
+// Finite inputs can still overflow while baking: differences of coordinates near DBL_MAX, knot
+// spacings or tangents of huge magnitude, tangents per second over a denormal time step. Refuse
+// those (naming the segment's first point) instead of baking infinities into a NaN table.
+Status check_segment(const RawPath& raw, std::size_t i, const BezierSegment& segment) {
+  for (const glm::dvec3& p : segment.p)
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
+      return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
+                    "segment " + std::to_string(i) + " overflows a double while baking (coordinates, tangents or "
+                    "tension too large, or a time step too small)");
+  // Speeds are square roots of sums of squares of 3 x these differences: beyond 1e150 they overflow.
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 d = segment.p[k + 1] - segment.p[k];
+    if (!(std::fabs(d.x) <= 1e150 && std::fabs(d.y) <= 1e150 && std::fabs(d.z) <= 1e150))
+      return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
+                    "the length of segment " + std::to_string(i) +
+                        " overflows a double (control points more than 1e150 apart)");
   }
-  return segments;
+  if (!raw.times.empty() && raw.kind != PathKind::kStep)
+    return check_time_step(segment, raw.times[i + 1] - raw.times[i], i + 1);
+  return Status();
 }
 
 }  // namespace
+
+BezierSegment path_segment(const RawPath& raw, std::size_t i) {
+  switch (raw.kind) {
+    case PathKind::kCatmullRom: return CatmullRomRule(raw, raw.times.empty() ? raw.alpha : 0.0).segment(i);
+    case PathKind::kHermite:
+      // Omitted tangents follow the Catmull-Rom rule with uniform knots (or the times as knots).
+      if (raw.tangents.empty() && raw.in_tangents.empty()) return CatmullRomRule(raw, 0.0).segment(i);
+      return hermite_segment(raw, i);
+    case PathKind::kBezier: return bezier_segment(raw, i);
+    case PathKind::kBSpline: return BSplineRule(raw).segment(i);
+    case PathKind::kLinear: return linear_segment(raw, i);
+    case PathKind::kStep: return step_segment(raw, i);
+  }
+  return {};
+}
 
 Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options) {
   Status status = raw.validate();
   if (!status) return status;
   // From here on only the arc-length table's size limit can fail.
-  std::vector<BezierSegment> segments;
-  switch (raw.kind) {
-    case PathKind::kCatmullRom: segments = build_catmull_rom(raw, raw.times.empty() ? raw.alpha : 0.0); break;
-    case PathKind::kHermite: segments = build_hermite(raw); break;
-    case PathKind::kBezier: segments = build_bezier(raw); break;
-    case PathKind::kBSpline: segments = build_bspline(raw); break;
-    case PathKind::kLinear: segments = build_linear(raw); break;
-    case PathKind::kStep: segments = build_step(raw); break;
-  }
-  // Finite inputs can still overflow while baking: differences of coordinates near DBL_MAX, knot
-  // spacings or tangents of huge magnitude, tangents per second over a denormal time step. Refuse
-  // those (naming the segment's first point) instead of baking infinities into a NaN table.
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    for (const glm::dvec3& p : segments[i].p)
-      if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
-        return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
-                      "segment " + std::to_string(i) + " overflows a double while baking (coordinates, tangents or "
-                      "tension too large, or a time step too small)");
-    // Speeds are square roots of sums of squares of 3 x these differences: beyond 1e150 they overflow.
-    for (int k = 0; k < 3; ++k) {
-      const glm::dvec3 d = segments[i].p[k + 1] - segments[i].p[k];
-      if (!(std::fabs(d.x) <= 1e150 && std::fabs(d.y) <= 1e150 && std::fabs(d.z) <= 1e150))
-        return Status(ErrorCode::kOutOfRange, segment_location(raw, i),
-                      "the length of segment " + std::to_string(i) +
-                          " overflows a double (control points more than 1e150 apart)");
-    }
-  }
-  glm::dvec3 final_value = raw.points.back();
-  if (raw.closed) final_value = raw.points.front();
-  if (!segments.empty() && raw.kind != PathKind::kStep) final_value = segments.back().p[3];
+  std::vector<BezierSegment> segments(raw.segment_count());
+  for (std::size_t i = 0; i < segments.size(); ++i) segments[i] = path_segment(raw, i);
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    if (Status st = check_segment(raw, i, segments[i]); !st) return st;
   std::vector<double> knots = global_knots(raw, segments.size());
-  if (!raw.times.empty() && raw.kind != PathKind::kStep) {
-    for (std::size_t i = 0; i < segments.size(); ++i)
-      if (Status st = check_time_step(segments[i], knots[i + 1] - knots[i], i + 1); !st) return st;
+  return PathBuilderAccess::make(raw, std::move(segments), std::move(knots), options);
+}
+
+Result<BakedPath> rebuild_path(const BakedPath& old, const RawPath& raw, SegmentChange change,
+                               const BuildOptions& options) {
+  const std::size_t old_count = old.segment_count();
+  const std::size_t count = raw.segment_count();
+  if (change.first > old_count || change.removed > old_count - change.first ||
+      old_count - change.removed + change.inserted != count)
+    return Status(ErrorCode::kOutOfRange, "",
+                  "the change (segments " + std::to_string(change.first) + ", " + std::to_string(change.removed) +
+                      " removed, " + std::to_string(change.inserted) + " inserted) does not turn " +
+                      std::to_string(old_count) + " segments into the raw path's " + std::to_string(count));
+  std::vector<BezierSegment> changed(change.inserted);
+  for (std::size_t k = 0; k < change.inserted; ++k) {
+    changed[k] = path_segment(raw, change.first + k);
+    if (Status st = check_segment(raw, change.first + k, changed[k]); !st) return st;
   }
-  return PathBuilderAccess::make(raw, std::move(segments), std::move(knots), final_value, options);
+  std::vector<double> knots;
+  if (!raw.times.empty() || count != old_count) {
+    knots = global_knots(raw, count);
+  } else {
+    knots = old.knots();
+  }
+  return PathBuilderAccess::rebuild(old, raw, std::move(changed), change, std::move(knots), options);
 }
 
 }  // namespace pathrail

@@ -134,6 +134,11 @@ std::size_t RawPath::segment_count() const noexcept {
 
 std::size_t RawPath::knot_count() const noexcept { return segment_count() + 1; }
 
+std::size_t RawPath::minimum_points() const noexcept {
+  if (kind == PathKind::kBezier) return closed ? 3 : 4;
+  return pathrail::minimum_points(kind, closed);
+}
+
 Status RawPath::validate() const {
   if (dimensions != 2 && dimensions != 3)
     return Status(ErrorCode::kOutOfRange, "points", "points must have 2 or 3 coordinates");

@@ -100,61 +100,253 @@ glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, c
   return length > 0.0 ? p / length : glm::dvec3(0, 1, 0);
 }
 
+struct RotationMinimizingFrames::Chunk {
+  struct Sample {
+    glm::dvec3 position, tangent, normal;
+  };
+  struct Segment {
+    std::uint32_t first_sample = 0;
+    // The segment's own length: a chord shorter than 1e-10 of it has a direction of rounding noise.
+    double scale = 0.0;
+    // The join to the next segment: the turn about its start tangent from its seed to this
+    // segment's last local normal carried across, and whether the turn's sense reverses on the
+    // way (an odd number of mirror steps from this segment's start to the next one's).
+    double join_cos = 1.0, join_sin = 0.0;
+    bool join_flips = false;
+  };
+  std::vector<Segment> segments;
+  std::vector<Sample> samples;     // per segment: samples_per_segment + 1, transported from its seed
+  std::vector<std::uint8_t> odd;   // per sample: odd number of mirror steps since the segment's start
+
+  std::size_t memory_bytes() const noexcept {
+    return sizeof(Chunk) + segments.capacity() * sizeof(Segment) + samples.capacity() * sizeof(Sample) + odd.capacity();
+  }
+};
+
+namespace {
+
+constexpr std::size_t kFrameChunkSegments = 64;
+
+// Segment j's frames from its own seed (its start tangent's perpendicular nearest `up`, +Z where up
+// is along the tangent) and, when a segment follows, the join onto that segment's seed.
+void transport_segment(const BakedPath& path, std::size_t j, const glm::dvec3& up, int per_segment,
+                       RotationMinimizingFrames::Chunk* chunk) {
+  using Chunk = RotationMinimizingFrames::Chunk;
+  Chunk::Segment seg;
+  seg.first_sample = static_cast<std::uint32_t>(chunk->samples.size());
+  seg.scale = path.segment_length(j);
+  bool odd = false;
+  Chunk::Sample previous{};
+  for (int k = 0; k <= per_segment; ++k) {
+    const SegmentLocation at{j, static_cast<double>(k) / per_segment};
+    Chunk::Sample s;
+    s.position = path.position(at);
+    s.tangent = path.unit_tangent(at);
+    if (k == 0) {
+      s.normal = perpendicular_up(s.tangent, up, glm::dvec3(0, 0, 1));
+    } else {
+      bool mirrored = false;
+      const glm::dvec3 n = double_reflection(previous.position, previous.tangent, previous.normal, s.position,
+                                             s.tangent, seg.scale, &mirrored);
+      s.normal = perpendicular_up(s.tangent, n, previous.normal);  // re-orthonormalize
+      odd = odd != mirrored;
+    }
+    chunk->samples.push_back(s);
+    chunk->odd.push_back(odd ? 1 : 0);
+    previous = s;
+  }
+  if (j + 1 < path.segment_count()) {
+    // The next segment's first sample is this one's last point: turn by the minimal rotation
+    // between their tangents (none where the path is G1 there).
+    const glm::dvec3 t1 = path.unit_tangent(SegmentLocation{j + 1, 0.0});
+    const glm::dvec3 seed = perpendicular_up(t1, up, glm::dvec3(0, 0, 1));
+    bool mirrored = false;
+    const glm::dvec3 carried =
+        perpendicular_up(t1, minimal_rotation(previous.normal, previous.tangent, t1, &mirrored), previous.normal);
+    const double c = dot(seed, carried), s = dot(cross(seed, carried), t1);
+    const double h = std::sqrt(c * c + s * s);
+    seg.join_cos = h > 0.0 ? c / h : 1.0;
+    seg.join_sin = h > 0.0 ? s / h : 0.0;
+    seg.join_flips = odd != mirrored;
+  }
+  chunk->segments.push_back(seg);
+}
+
+void copy_segment(const RotationMinimizingFrames::Chunk& from, std::size_t index, RotationMinimizingFrames::Chunk* to) {
+  RotationMinimizingFrames::Chunk::Segment seg = from.segments[index];
+  const std::size_t first = seg.first_sample;
+  const std::size_t count = (index + 1 < from.segments.size() ? from.segments[index + 1].first_sample : from.samples.size()) - first;
+  seg.first_sample = static_cast<std::uint32_t>(to->samples.size());
+  to->samples.insert(to->samples.end(), from.samples.begin() + first, from.samples.begin() + first + count);
+  to->odd.insert(to->odd.end(), from.odd.begin() + first, from.odd.begin() + first + count);
+  to->segments.push_back(seg);
+}
+
+}  // namespace
+
 RotationMinimizingFrames::RotationMinimizingFrames(const BakedPath& path, const glm::dvec3& up, int samples_per_segment)
-    : per_segment_(std::max(1, samples_per_segment)), length_(path.length()) {
+    : closed_(path.closed()), per_segment_(std::max(1, samples_per_segment)), length_(path.length()) {
   const double up_length = norm(up);
   up_ = up_length > 0.0 ? up / up_length : glm::dvec3(0, 1, 0);
   const std::size_t n = path.segment_count();
   if (n == 0 || !(path.length() > 0.0)) return;
-  samples_.reserve(n * (per_segment_ + 1));
-  glm::dvec3 normal(0.0);
-  bool seeded = false;
-  bool odd = false;  // an odd number of mirror steps so far
-  Sample previous{};
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k <= per_segment_; ++k) {
-      const SegmentLocation at{i, static_cast<double>(k) / per_segment_};
-      Sample s;
-      s.position = path.position(at);
-      s.tangent = path.unit_tangent(at);
-      s.distance = path.distance_of(at);
-      if (!seeded) {
-        normal = perpendicular_up(s.tangent, up_, glm::dvec3(0, 0, 1));  // +Z where up is along the tangent
-        seeded = true;
-      } else {
-        // A segment's first sample is the previous segment's last point: turn by the minimal
-        // rotation between their tangents (none where the path is G1 there).
-        bool mirrored = false;
-        normal = k == 0 ? minimal_rotation(previous.normal, previous.tangent, s.tangent, &mirrored)
-                        : double_reflection(previous.position, previous.tangent, previous.normal, s.position,
-                                            s.tangent, length_, &mirrored);
-        normal = perpendicular_up(s.tangent, normal, previous.normal);  // re-orthonormalize
-        odd = odd != mirrored;
-      }
-      s.normal = normal;
-      samples_.push_back(s);
-      mirrored_.push_back(odd);
-      previous = s;
+  placements_.resize(n);
+  for (std::size_t first = 0; first < n; first += kFrameChunkSegments) {
+    auto chunk = std::make_shared<Chunk>();
+    const std::size_t last = std::min(n, first + kFrameChunkSegments);
+    chunk->segments.reserve(last - first);
+    chunk->samples.reserve((last - first) * static_cast<std::size_t>(per_segment_ + 1));
+    for (std::size_t j = first; j < last; ++j) {
+      transport_segment(path, j, up_, per_segment_, chunk.get());
+      placements_[j].chunk = chunk.get();
+      placements_[j].index = static_cast<std::uint32_t>(j - first);
     }
+    chunk_first_.push_back(static_cast<std::uint32_t>(first));
+    chunks_.push_back(std::move(chunk));
   }
-  // Paths that never reverse (nearly all) keep no parity list.
-  if (std::none_of(mirrored_.begin(), mirrored_.end(), [](bool b) { return b; })) mirrored_.clear();
-  if (path.closed()) {
-    // The frame carried round the loop (and across the seam's corner, if it has one) comes back
-    // turned by some angle about the start tangent; spread the opposite turn along the loop by
-    // distance.
-    const Sample& first = samples_.front();
-    const Sample& last = samples_.back();
-    bool seam_mirrored = false;
-    const glm::dvec3 end_normal = perpendicular_up(
-        first.tangent, minimal_rotation(last.normal, last.tangent, first.tangent, &seam_mirrored), first.normal);
-    twist_ = std::atan2(dot(cross(end_normal, first.normal), first.tangent), dot(end_normal, first.normal));
-    loop_mirrored_ = (!mirrored_.empty() && mirrored_.back()) != seam_mirrored;
+  place(0);
+  close_loop(path);
+}
+
+// The running product of the joins' turns, from segment `from` on: segment 0 is placed as seeded;
+// segment j + 1's turn is segment j's (reversed in sense where the join flips it) followed by the
+// join's own turn.
+void RotationMinimizingFrames::place(std::size_t from) {
+  for (std::size_t j = std::max<std::size_t>(from, 1); j < placements_.size(); ++j) {
+    const Placement& before = placements_[j - 1];
+    const Chunk::Segment& join = before.chunk->segments[before.index];
+    const double c = before.cos, s = join.join_flips ? -before.sin : before.sin;
+    Placement& p = placements_[j];
+    p.cos = join.join_cos * c - join.join_sin * s;
+    p.sin = join.join_cos * s + join.join_sin * c;
+    p.mirrored = before.mirrored != join.join_flips;
   }
+  if (from == 0 && !placements_.empty()) placements_[0] = Placement{placements_[0].chunk, placements_[0].index};
+}
+
+// The frame carried round the loop (and across the seam's corner, if it has one) comes back turned
+// by some angle about the start tangent; the opposite turn is spread along the loop by distance.
+void RotationMinimizingFrames::close_loop(const BakedPath& path) {
+  twist_ = 0.0;
+  loop_mirrored_ = false;
+  if (!path.closed() || placements_.empty()) return;
+  const Placement& head = placements_.front();
+  const Chunk::Sample& first = head.chunk->samples[head.chunk->segments[head.index].first_sample];
+  const Placement& tail = placements_.back();
+  const Chunk::Segment& seg = tail.chunk->segments[tail.index];
+  const std::size_t last_index = seg.first_sample + static_cast<std::size_t>(per_segment_);
+  const Chunk::Sample& last = tail.chunk->samples[last_index];
+  const bool odd = tail.chunk->odd[last_index] != 0;
+  const double c = tail.cos, s = odd ? -tail.sin : tail.sin;
+  const glm::dvec3 last_normal =
+      last.normal * c + cross(last.tangent, last.normal) * s + last.tangent * (dot(last.tangent, last.normal) * (1.0 - c));
+  bool seam_mirrored = false;
+  const glm::dvec3 end_normal = perpendicular_up(
+      first.tangent, minimal_rotation(last_normal, last.tangent, first.tangent, &seam_mirrored), first.normal);
+  twist_ = std::atan2(dot(cross(end_normal, first.normal), first.tangent), dot(end_normal, first.normal));
+  loop_mirrored_ = (tail.mirrored != odd) != seam_mirrored;
+}
+
+RotationMinimizingFrames RotationMinimizingFrames::edited(const RotationMinimizingFrames& old, const BakedPath& path,
+                                                          std::size_t first, std::size_t removed, std::size_t inserted) {
+  const std::size_t n = path.segment_count();
+  const std::size_t old_n = old.placements_.size();
+  const auto rebuild = [&] { return RotationMinimizingFrames(path, old.up_, old.per_segment_); };
+  if (old_n == 0 || n == 0 || !(path.length() > 0.0) || first > old_n || removed > old_n - first ||
+      old_n - removed + inserted != n || old.closed_ != path.closed())
+    return rebuild();
+  // New segments [lo, hi) are re-transported: the changed ones, the one whose join reaches them,
+  // and the runs of segments that do not move next to them (they borrow a neighbour's tangent).
+  const auto still = [&](std::size_t j) { return !(path.segment_length(j) > 0.0); };
+  std::size_t lo = first, hi = first + inserted;
+  if (lo > 0) {
+    --lo;
+    while (lo > 0 && still(lo)) --lo;
+  }
+  while (hi < n && still(hi)) ++hi;
+  // Near a closed path's seam the borrowing wraps round: rebuild all (rare: only with still segments).
+  if (path.closed() && ((lo == 0 && still(0)) || (hi == n && still(n - 1)) || (lo == 0 && still(n - 1)) ||
+                        (hi == n && still(0))))
+    return rebuild();
+  if (hi == lo) hi = std::min(n, lo + 1);
+  const std::ptrdiff_t shift = static_cast<std::ptrdiff_t>(inserted) - static_cast<std::ptrdiff_t>(removed);
+  const auto old_index = [&](std::size_t j) { return j >= first + inserted ? static_cast<std::size_t>(static_cast<std::ptrdiff_t>(j) - shift) : j; };
+  // New [lo, hi) is old [lo, old_end): the old chunks [c_lo, c_hi) hold it and are rebuilt.
+  const std::size_t old_end = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(hi) - shift);
+  const auto chunk_of = [&](std::size_t old_segment) {
+    return static_cast<std::size_t>(std::upper_bound(old.chunk_first_.begin(), old.chunk_first_.end(), old_segment) -
+                                    old.chunk_first_.begin() - 1);
+  };
+  const std::size_t c_lo = chunk_of(std::min(lo, old_n - 1));
+  const std::size_t c_hi = std::max(old_end == 0 ? c_lo : chunk_of(old_end - 1), c_lo) + 1;
+  const std::size_t seg_lo = old.chunk_first_[c_lo];
+  const std::size_t old_seg_hi = c_hi < old.chunks_.size() ? old.chunk_first_[c_hi] : old_n;
+  const std::size_t seg_hi = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(old_seg_hi) + shift);
+  if (seg_lo > lo || seg_hi < hi || seg_hi > n) return rebuild();
+
+  RotationMinimizingFrames t;
+  t.closed_ = old.closed_;
+  t.per_segment_ = old.per_segment_;
+  t.up_ = old.up_;
+  t.length_ = path.length();
+  t.chunks_.assign(old.chunks_.begin(), old.chunks_.begin() + static_cast<std::ptrdiff_t>(c_lo));
+  t.chunk_first_.assign(old.chunk_first_.begin(), old.chunk_first_.begin() + static_cast<std::ptrdiff_t>(c_lo));
+  t.placements_.resize(n);
+  std::copy(old.placements_.begin(), old.placements_.begin() + static_cast<std::ptrdiff_t>(std::min(lo, old_n)),
+            t.placements_.begin());
+  const std::size_t run = seg_hi - seg_lo;
+  const std::size_t pieces = std::max<std::size_t>(1, (run + kFrameChunkSegments - 1) / kFrameChunkSegments);
+  const std::size_t per_piece = run <= 2 * kFrameChunkSegments ? std::max<std::size_t>(run, 1) : (run + pieces - 1) / pieces;
+  std::shared_ptr<Chunk> chunk;
+  for (std::size_t j = seg_lo; j < seg_hi; ++j) {
+    if (!chunk) {
+      chunk = std::make_shared<Chunk>();
+      t.chunk_first_.push_back(static_cast<std::uint32_t>(j));
+    }
+    if (j >= lo && j < hi) {
+      transport_segment(path, j, t.up_, t.per_segment_, chunk.get());
+    } else {
+      const std::size_t o = old_index(j);
+      const Placement& from = old.placements_[o];
+      copy_segment(*from.chunk, from.index, chunk.get());
+    }
+    t.placements_[j].chunk = chunk.get();
+    t.placements_[j].index = static_cast<std::uint32_t>(chunk->segments.size() - 1);
+    if (chunk->segments.size() == per_piece || j + 1 == seg_hi) t.chunks_.push_back(std::move(chunk)), chunk.reset();
+  }
+  for (std::size_t c = c_hi; c < old.chunks_.size(); ++c) {
+    t.chunks_.push_back(old.chunks_[c]);
+    t.chunk_first_.push_back(static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(old.chunk_first_[c]) + shift));
+  }
+  for (std::size_t j = seg_hi; j < n; ++j) {
+    const Placement& from = old.placements_[old_index(j)];
+    t.placements_[j].chunk = from.chunk;
+    t.placements_[j].index = from.index;
+  }
+  t.place(lo);
+  t.close_loop(path);
+  return t;
+}
+
+glm::dvec3 RotationMinimizingFrames::first_normal() const noexcept {
+  if (placements_.empty()) return up_;
+  const Placement& head = placements_.front();
+  return head.chunk->samples[head.chunk->segments[head.index].first_sample].normal;
+}
+
+std::size_t RotationMinimizingFrames::memory_bytes() const noexcept {
+  std::size_t bytes = placements_.capacity() * sizeof(Placement) + chunk_first_.capacity() * sizeof(std::uint32_t) +
+                      chunks_.capacity() * sizeof(chunks_[0]);
+  for (const auto& c : chunks_) bytes += c->memory_bytes();
+  return bytes;
+}
+
+bool RotationMinimizingFrames::shares_chunk(std::size_t c, const RotationMinimizingFrames& other, std::size_t d) const noexcept {
+  return c < chunks_.size() && d < other.chunks_.size() && chunks_[c] == other.chunks_[d];
 }
 
 glm::dvec3 RotationMinimizingFrames::normal_at(const BakedPath& path, SegmentLocation at, double distance) const noexcept {
-  if (samples_.empty()) return up_;
+  if (placements_.empty()) return up_;
   return normal_at(at, distance, path.position(at), path.unit_tangent(at));
 }
 
@@ -166,19 +358,25 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
 glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
                                                const glm::dvec3& tangent, bool* mirrored) const noexcept {
   if (mirrored) *mirrored = false;
-  if (samples_.empty()) return up_;
+  if (placements_.empty()) return up_;
   const double scaled = at.u * per_segment_;
   int k = scaled >= per_segment_ ? per_segment_ : static_cast<int>(scaled);
   if (k < 0) k = 0;
-  const std::size_t index = at.segment * (per_segment_ + 1) + static_cast<std::size_t>(k);
-  const Sample& s = samples_[index];
+  const Placement& place = placements_[at.segment];
+  const Chunk::Segment& seg = place.chunk->segments[place.index];
+  const std::size_t index = seg.first_sample + static_cast<std::size_t>(k);
+  const Chunk::Sample& s = place.chunk->samples[index];
   glm::dvec3 normal = s.normal;
   bool step_mirrored = false;
   if (static_cast<double>(k) != scaled) {
-    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, length_, &step_mirrored);
+    normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, seg.scale, &step_mirrored);
   }
-  if (mirrored) *mirrored = (!mirrored_.empty() && mirrored_[index]) != step_mirrored;
   normal = perpendicular_up(tangent, normal, s.normal);
+  const bool odd = (place.chunk->odd[index] != 0) != step_mirrored;
+  if (mirrored) *mirrored = place.mirrored != odd;
+  // The segment's placing turn about the tangent (its sense reversed after an odd number of mirrors).
+  const double c = place.cos, sn = odd ? -place.sin : place.sin;
+  if (c != 1.0 || sn != 0.0) normal = normal * c + cross(tangent, normal) * sn + tangent * (dot(tangent, normal) * (1.0 - c));
   if (twist_ != 0.0 && length_ > 0.0) {
     // The start of the loop takes none of the twist, whatever distance came with it (a closed path
     // locates distance L at the start again, where the frame must equal the frame at 0).
@@ -190,8 +388,8 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
 
 bool RotationMinimizingFrames::fits(const BakedPath& path) const noexcept {
   const std::size_t n = path.segment_count();
-  if (n == 0 || !(path.length() > 0.0)) return samples_.empty();
-  return samples_.size() == n * static_cast<std::size_t>(per_segment_ + 1) && length_ == path.length();
+  if (n == 0 || !(path.length() > 0.0)) return placements_.empty();
+  return placements_.size() == n && length_ == path.length();
 }
 
 std::shared_ptr<const RotationMinimizingFrames> make_frame_table(const BakedPath& path) {

@@ -48,8 +48,10 @@ class BakedPath {
   bool has_times() const noexcept { return has_times_; }
 
   /// Number of segments n. 0 only for a single-key step path (which holds one value).
-  std::size_t segment_count() const noexcept { return segments_.size(); }
-  const std::vector<BezierSegment>& segments() const noexcept { return segments_; }
+  std::size_t segment_count() const noexcept { return arc_.segment_count(); }
+  /// The segments by index (a view into the shared chunks that hold them).
+  SegmentView segments() const noexcept { return arc_.segments(); }
+  const BezierSegment& segment(std::size_t i) const noexcept { return arc_.segment(i); }
   /// The n + 1 knot values in the path's own time: its times (seconds), or 0, 1, ..., n.
   const std::vector<double>& knots() const noexcept { return knots_; }
   double start_time() const noexcept { return knots_.front(); }
@@ -59,6 +61,8 @@ class BakedPath {
   double length() const noexcept { return arc_.length(); }
   /// Arc length from the start to each knot (n + 1 values, first 0).
   const std::vector<double>& cumulative_lengths() const noexcept { return arc_.knot_distances(); }
+  /// Arc length of segment i alone, measured on its own (i < segment_count()).
+  double segment_length(std::size_t i) const noexcept { return arc_.segment_length(i); }
   /// The baked distance -> (segment, u) map.
   const ArcLengthTable& arc_length_table() const noexcept { return arc_; }
 
@@ -116,7 +120,6 @@ class BakedPath {
   bool closed_ = false;
   bool has_times_ = false;
   int dimensions_ = 3;
-  std::vector<BezierSegment> segments_;
   std::vector<double> knots_{0.0};
   ArcLengthTable arc_;
   glm::dvec3 final_value_{0.0};  // the step path's last key (and the single-key step's value)

@@ -25,4 +25,28 @@ struct BuildOptions {
 /// options.arc_length.max_table_entries entries.
 Result<BakedPath> build_path(const RawPath& raw, const BuildOptions& options = {});
 
+/// Segment i (< raw.segment_count()) of a valid raw path, exactly as build_path bakes it. Each
+/// kind's rule is local: Catmull-Rom, B-spline and Hermite with omitted tangents read points
+/// i - 1 .. i + 2; Hermite with tangents, linear and step points i and i + 1; Bézier its four
+/// control points. So an edit re-bakes only the segments whose points it changed.
+BezierSegment path_segment(const RawPath& raw, std::size_t i);
+
+/// Which segments an edit changed: old segments [first, first + removed) are new segments
+/// [first, first + inserted); every other segment is unchanged (shifted by inserted - removed
+/// after the range).
+struct SegmentChange {
+  std::size_t first = 0;
+  std::size_t removed = 0;
+  std::size_t inserted = 0;
+};
+
+/// `old` (baked from some raw path with `options`) re-baked for `raw`, an edit of that raw path
+/// whose segments differ only as `change` says: bakes and measures only the changed segments,
+/// shares the rest with `old` (left as it was) and redoes the distances after them. Bit for bit
+/// build_path(raw, options). `raw` must be valid (the editor in pathrail::tools checks the edit
+/// locally, since RawPath::validate reads every point); the segment counts must agree with
+/// `change` (kOutOfRange otherwise). Errors of the changed segments as build_path's.
+Result<BakedPath> rebuild_path(const BakedPath& old, const RawPath& raw, SegmentChange change,
+                               const BuildOptions& options = {});
+
 }  // namespace pathrail

@@ -56,6 +56,9 @@ struct RawPath {
   std::size_t segment_count() const noexcept;
   /// Number of knots (segment_count() + 1), i.e. how many `times` it takes; 1 for a single-key step.
   std::size_t knot_count() const noexcept;
+  /// Fewest points the kind takes (rule 2): 1 step, 2 hermite and linear, 2 catmull-rom and
+  /// bspline (3 closed), 4 bezier (3 closed).
+  std::size_t minimum_points() const noexcept;
 
   /// Checks the rules above. The location is relative to the path ("points/7", "times/3"), so an
   /// importer can prefix it with the path's own JSON pointer.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,13 @@ namespace pathrail {
 /// join that is only C0), the frame turns by the minimal rotation between the two tangents. On a
 /// closed path the twist left at the seam is spread along the loop in proportion to distance, so
 /// the loop closes exactly.
+///
+/// Laid out for edits: each segment's frames are transported from a seed of its own (its start
+/// tangent and `up`), and one turn about the tangent per segment carries them onto the frames
+/// arriving from the segment before. Since transport commutes with a turn about the tangent, those
+/// turns are a running product of one local turn per join, so an edit re-transports only the
+/// segments it changed and redoes the running product after them (edited()). Segments are stored
+/// in immutable chunks shared between a table and the tables edited from it.
 class RotationMinimizingFrames {
  public:
   RotationMinimizingFrames() = default;
@@ -28,6 +36,15 @@ class RotationMinimizingFrames {
   /// (or, where they are parallel, +Z made so, and failing that the world axis least aligned with
   /// the tangent). A path that never moves gets no frames (normal_at returns `up` normalized).
   RotationMinimizingFrames(const BakedPath& path, const glm::dvec3& up, int samples_per_segment = 16);
+
+  /// The frames of `path`, an edit of the path `old` was made for, in which old segments
+  /// [first, first + removed) became path's [first, first + inserted) and every other segment is
+  /// unchanged (shifted by inserted - removed after the range). Re-transports only the segments
+  /// whose frames can differ (the range, the segment before it, and runs of segments that do not
+  /// move next to them, whose tangents are borrowed) and shares the other chunks with `old`. Bit
+  /// for bit RotationMinimizingFrames(path, up, samples) with old's up and samples.
+  static RotationMinimizingFrames edited(const RotationMinimizingFrames& old, const BakedPath& path, std::size_t first,
+                                         std::size_t removed, std::size_t inserted);
 
   /// Unit normal ("local up") at a location of the path, whose distance from the start is
   /// `distance` (it sets the share of a closed path's twist; the start location {0, 0} takes none,
@@ -46,23 +63,37 @@ class RotationMinimizingFrames {
   /// Whether the transport once round a closed loop (seam included) is a mirror.
   bool loop_mirrored() const noexcept { return loop_mirrored_; }
   /// False for a path that never moves (normal_at then returns `up`).
-  bool has_frames() const noexcept { return !samples_.empty(); }
+  bool has_frames() const noexcept { return !placements_.empty(); }
   /// The normal at the path's start (the seeded one); `up` normalized on a path without frames.
-  glm::dvec3 first_normal() const noexcept { return samples_.empty() ? up_ : samples_.front().normal; }
-  /// Whether this table could have been baked from `path`: as many samples as its segments take and
-  /// the same length (a table of another path would be read out of its bounds).
+  glm::dvec3 first_normal() const noexcept;
+  /// Whether this table could have been baked from `path`: as many segments and the same length
+  /// (a table of another path would be read out of its bounds).
   bool fits(const BakedPath& path) const noexcept;
   /// Bytes of the baked table.
-  std::size_t memory_bytes() const noexcept { return samples_.capacity() * sizeof(Sample) + mirrored_.capacity() / 8; }
+  std::size_t memory_bytes() const noexcept;
+  /// Number of storage chunks, and whether chunk c is shared with chunk d of `other` (tests, bench).
+  std::size_t chunk_count() const noexcept { return chunks_.size(); }
+  bool shares_chunk(std::size_t c, const RotationMinimizingFrames& other, std::size_t d) const noexcept;
+
+  struct Chunk;  // internal: a run of segments' local frames
 
  private:
-  struct Sample {
-    glm::dvec3 position, tangent, normal;
-    double distance;
+  // Where segment j's local frames are, and the turn that places them: the running product of
+  // the joins' turns (a unit complex number), and whether the transport to its start mirrors.
+  struct Placement {
+    const Chunk* chunk = nullptr;
+    std::uint32_t index = 0;  // the segment within the chunk
+    bool mirrored = false;
+    double cos = 1.0, sin = 0.0;
   };
-  std::vector<Sample> samples_;  // segment-major, samples_per_segment + 1 per segment
-  std::vector<bool> mirrored_;   // per sample: transport from the start is a mirror (empty: never)
+  void place(std::size_t from);
+  void close_loop(const BakedPath& path);
+
+  std::vector<std::shared_ptr<const Chunk>> chunks_;
+  std::vector<std::uint32_t> chunk_first_;  // first segment of each chunk
+  std::vector<Placement> placements_;       // per segment (empty: a path that never moves)
   bool loop_mirrored_ = false;
+  bool closed_ = false;
   int per_segment_ = 16;
   double twist_ = 0.0;
   double length_ = 0.0;
