@@ -12,6 +12,7 @@ add_executable(pathrail
   cmd_compare.cpp
   cmd_flatten.cpp
   cmd_subdivide.cpp
+  cmd_edit.cpp
   drawing_support.cpp
   svg_export.cpp
   cmd_gltf.cpp

@@ -17,6 +17,7 @@ int run_sample(const Argv& args);
 int run_compare(const Argv& args);
 int run_flatten(const Argv& args);
 int run_subdivide(const Argv& args);
+int run_edit(const Argv& args);
 
 /// One entry of the verb table: name, one-line summary, usage text (printed by --help), entry.
 struct Verb {

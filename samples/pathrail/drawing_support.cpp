@@ -41,17 +41,34 @@ RawRail with_knots_moved(RawRail rail, const std::vector<std::size_t>& knots) {
   return rail;
 }
 
+// Whether a knot place was mapped to kRemovedKnot.
+bool places_removed_knot(const RawRail& rail) {
+  for (const RailMarker& m : rail.markers)
+    if (m.key && *m.key == kRemovedKnot) return true;
+  for (const std::vector<KeyAnchor>* list : {&rail.roll_anchors, &rail.scale_anchors, &rail.camera.yfov_anchors})
+    for (const KeyAnchor& a : *list)
+      if (a.kind == KeyAnchor::Kind::kKnot && a.knot == kRemovedKnot) return true;
+  return false;
+}
+
 }  // namespace
 
 RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths, const std::string& filename,
-                              const char* verb, const KnotMaps* knot_maps) {
+                              const char* verb, const KnotMaps* knot_maps, const BakedPaths* already_baked) {
   RailFile out;
   out.paths = std::move(paths);
-  std::map<std::string, std::optional<BakedPath>> baked;
+  std::map<std::string, std::shared_ptr<const BakedPath>> baked;
   for (const RawPath& raw : out.paths) {
+    if (already_baked) {
+      const auto found = already_baked->find(raw.name);
+      if (found != already_baked->end()) {
+        baked[raw.name] = found->second;
+        continue;
+      }
+    }
     Result<BakedPath> built = build_path(raw);
     if (!built) input_error(filename + ": " + verb + " made an invalid path '" + raw.name + "': " + built.status().to_string());
-    baked[raw.name].emplace(std::move(built).value());
+    baked[raw.name] = std::make_shared<const BakedPath>(std::move(built).value());
   }
   std::vector<bool> keep(input.rails.size(), true);
   std::vector<std::string> reason(input.rails.size());
@@ -66,6 +83,11 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
         continue;
       }
       rail = with_knots_moved(rail, map->second);
+      if (places_removed_knot(rail)) {
+        keep[i] = false;
+        reason[i] = "its keys or markers are placed at a knot the " + std::string(verb) + " removed";
+        continue;
+      }
     }
     const auto found = baked.find(rail.path);
     if (found == baked.end()) {

@@ -90,6 +90,26 @@ const std::vector<Verb>& verbs() {
        "  Open ends use a reflected phantom neighbour (ends stay fixed for symmetric weights). Times\n"
        "  are dropped (warning); rails no longer valid are dropped (warning); step paths are exit 1.\n",
        run_subdivide},
+      {"edit", "move, insert or remove a path's points live (only the touched segments re-bake)",
+       "pathrail edit FILE [--path NAME] (--move K X,Y,Z | --insert K X,Y,Z | --remove K | --insert-at D)...\n"
+       "              [--stats] -o OUT\n"
+       "  Applies the edits in order to one path (the only one, or --path NAME) through the live\n"
+       "  editing API, which re-bakes only the segments each edit touches, and writes the file with\n"
+       "  the edited path (the other paths and the rails unchanged).\n"
+       "  --move K X,Y,Z    point K moves there (a bezier path's control point K)\n"
+       "  --insert K X,Y,Z  a new point at index K (0 .. points; bezier: a new anchor at knot K,\n"
+       "                    1 .. knots - 1, splitting that segment); a path with times gets the time\n"
+       "                    halfway between its neighbours', a hermite path the Catmull-Rom tangent\n"
+       "  --remove K        point K removed (bezier: anchor K with its handles)\n"
+       "  --insert-at D     a new point D along the path, keeping its shape as far as the kind\n"
+       "                    allows (exactly for linear, bezier and timed hermite paths)\n"
+       "  X,Y for a 2D path. Markers and keys placed at knots follow their knots; a rail keyed at a\n"
+       "  removed knot, or no longer valid on the edited path, is dropped (a warning on stderr).\n"
+       "  --stats           one stderr line per edit: how many segments it re-baked\n"
+       "  A bad edit (index out of range, non-finite, too few points left, times no longer\n"
+       "  increasing, a repeated point the kind cannot take) is exit 1, naming the edit; nothing is\n"
+       "  written.\n",
+       run_edit},
       {"sample", "sample a rail frame by frame: time, distance, transform, camera",
        "pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]\n"
        "                [--format csv|json] [--velocity | --crossings] [-o OUT]\n"

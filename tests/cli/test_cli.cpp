@@ -22,7 +22,7 @@ int count_lines(const std::string& s) {
 
 TEST_SUITE("Cli") {
   TEST_CASE("every verb has --help, and unknown verbs or options are usage errors (exit 2)") {
-    for (const char* verb : {"inspect", "convert", "eval", "sample", "compare", "demo"}) {
+    for (const char* verb : {"inspect", "convert", "eval", "sample", "compare", "demo", "edit"}) {
       const CliResult r = run_cli(std::string(verb) + " --help");
       CHECK(r.exit_code == 0);
       CHECK(r.out.find("pathrail " + std::string(verb)) != std::string::npos);
