@@ -108,4 +108,21 @@ TEST_SUITE("Cli") {
     CHECK(run_cli("edit " + in + " --path nope --remove 1 -o " + out).exit_code != 0);
     CHECK(run_cli("edit --help").exit_code == 0);
   }
+
+  TEST_CASE("a key marker at the end of a ping-pong leg fires on the frame the rail arrives there") {
+    // A 4-unit line at speed 1: the rail is at the end at t = 4 and 12, back at the start at t = 8;
+    // at 7 fps those are frames 28, 84 and 56 exactly, and the marker's distance is exactly 4.
+    const std::string in = write_temp_file("ping_pong_line.json", R"({"pathrail": 1,
+      "paths": [{"name": "line", "kind": "linear", "points": [[0, 0, 0], [4, 0, 0]]}],
+      "rails": [{"name": "pp", "path": "line", "timing": {"mode": "speed", "speed": 1}, "wrap": "ping-pong",
+                 "markers": [{"name": "end", "key": 1}, {"name": "start", "key": 0}]}]})");
+    const CliResult r = run_cli("sample " + in + " --rail pp --fps 7 --duration 12 --crossings");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out ==
+          "frame,time,marker,name,direction,distance\n"
+          "28,4,0,end,1,4\n"
+          "56,8,1,start,-1,0\n"
+          "84,12,0,end,1,4\n");
+  }
 }

@@ -42,7 +42,7 @@ const GoldenRow kGolden[] = {
     {"bspline open", {0x1535ec0da925f430ull, 0x2255f74726ba4120ull, 0x8db6860084d5e123ull, 0x7413b459d933243full, 0xc360729d481b4626ull, 0x5cf0671bb05ec048ull, 0x5e8453a1ebbb7622ull, 0x91caec9ef5293da7ull}},
     {"bspline closed", {0xab41d55483b98bb6ull, 0xb4f1e19b0ed6aeabull, 0x16319dad02579c72ull, 0x8574846af6365531ull, 0xb18eddc41fa3d585ull, 0x0de15ecf701fd0cdull, 0x351d12680b4375d6ull, 0x01025b035633ecdcull}},
     {"linear open", {0xcfef4324306423e4ull, 0x54df1fa415b83175ull, 0x323cc37f8727d1b2ull, 0x4917e2d98311045eull, 0x6be8a0528c430521ull, 0x595ca557bed53b87ull, 0x1c578d3875d16694ull, 0x8423b981740c0802ull}},
-    {"linear closed", {0x7a4cb5db358d9210ull, 0x947da5444044e251ull, 0x2b8f4dcf78d0df2dull, 0xd75612a4ca7b8df4ull, 0x5979fc139964d119ull, 0x292244fe74258f1eull, 0x80d2a0b305f19682ull, 0x4e5174dd19cc2fcdull}},
+    {"linear closed", {0x2096313647870b83ull, 0x43b0188b2f8dc5a8ull, 0x5759a3300d539fcdull, 0x0b05a617cdee4a6cull, 0x5979fc139964d119ull, 0x292244fe74258f1eull, 0xcc97751b574e7b10ull, 0xe64a6629b37effdfull}},
     {"step open", {0x1bb2b428e606d0e0ull, 0xcd02d05b9a3597bdull, 0xa1dff5b31d4f21b2ull, 0xff5f9d43ac362154ull, 0xda6917ab062f5d36ull, 0x2d9e6f4228259818ull, 0xaa478b5c03943c3dull, 0xaa478b5c03943c3dull}},
     {"step closed", {0xc05b22d918c3a178ull, 0xf84fe226cb316c35ull, 0x3f51ef3d690598d0ull, 0x1fc61598f26b7f3aull, 0x04dca321a1b91111ull, 0xc58a645f7fa30926ull, 0xc05b22d918c3a178ull, 0x2f51d56a04ccceb5ull}},
 };

@@ -198,4 +198,28 @@ TEST_SUITE("ArcLength") {
     CHECK(b.arc_length_table().max_speed_error() <= 0.5e-9);
     CHECK(a.length() == b.length());
   }
+
+  TEST_CASE("a straight segment measures exactly its chord, so a knot at its end is reached exactly") {
+    // Quadrature alone came an ulp short (a 4-unit segment measured 3.9999999999999996), so a
+    // marker at the end knot sat an ulp before the distance a rail arrives at.
+    pathrail_test::Random rng(4);
+    for (int trial = 0; trial < 200; ++trial) {
+      RawPath raw;
+      raw.kind = PathKind::kLinear;
+      const glm::dvec3 a(pathrail_test::uniform(rng, -50, 50), pathrail_test::uniform(rng, -50, 50), 0.0);
+      const glm::dvec3 b = trial == 0 ? glm::dvec3(4, 0, 0) : a + glm::dvec3(pathrail_test::uniform(rng, -9, 9),
+                                                                              pathrail_test::uniform(rng, -9, 9),
+                                                                              pathrail_test::uniform(rng, -9, 9));
+      raw.points = {trial == 0 ? glm::dvec3(0.0) : a, b};
+      const BakedPath path = bake(raw);
+      const glm::dvec3 d = raw.points[1] - raw.points[0];
+      CHECK(path.length() == std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
+      const SegmentLocation end = path.locate_distance(path.cumulative_lengths()[1]);
+      CHECK(end.u == 1.0);
+    }
+    RawPath four;
+    four.kind = PathKind::kLinear;
+    four.points = {{0, 0, 0}, {4, 0, 0}};
+    CHECK(bake(four).length() == 4.0);
+  }
 }

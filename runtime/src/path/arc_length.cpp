@@ -13,6 +13,7 @@ namespace pathrail {
 
 namespace {
 
+using detail::dot;
 using detail::norm;
 
 using detail::adaptive_length;
@@ -187,10 +188,14 @@ bool measure_segment(const BezierSegment& segment, const ArcLengthOptions& optio
   std::vector<Fit> fits;
   Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, starts, lengths, u0s, fits};
   // The segment's length is integrated on its own, so it does not depend on the tolerance; the
-  // sub-intervals' own lengths agree with it to about 1e-13. No curve is shorter than its chord:
-  // a straight segment measures its chord exactly (quadrature alone came an ulp short of it).
+  // sub-intervals' own lengths agree with it to about 1e-13. No curve is shorter than its chord,
+  // and a straight one (a linear path's segment: its hodograph's b and c are rounding noise, which
+  // changes the length only at second order, 1e-24) measures its chord exactly; quadrature alone
+  // came an ulp short or long of it, so a rail never arrived exactly at the end knot.
+  const double a2 = dot(hodograph.a, hodograph.a);
+  const bool straight = dot(hodograph.b, hodograph.b) <= 1e-24 * a2 && dot(hodograph.c, hodograph.c) <= 1e-24 * a2;
   const double length =
-      std::max(adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0), chord);
+      straight ? chord : std::max(adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0), chord);
   b.build_segment(length);
   double s = 0.0;
   for (std::size_t k = 0; k < lengths.size(); ++k) {
