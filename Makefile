@@ -39,7 +39,7 @@ test-asan: deps
 
 # The concurrency tests under ThreadSanitizer: only the executables that hold them are built
 # (TSAN_TARGETS; the others appear only as <target>_NOT_BUILT placeholders, which -R skips).
-TSAN_TARGETS ?= test_rail test_hardening
+TSAN_TARGETS ?= test_rail test_hardening test_editing
 test-tsan: deps
 	cmake -S . -B $(BUILD_TSAN) $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATHRAIL_SANITIZE=thread -DPATHRAIL_INSTALL=OFF
 	cmake --build $(BUILD_TSAN) -j $(JOBS) --target $(TSAN_TARGETS)
