@@ -49,6 +49,9 @@ TEST_CASE("bad edits name the edit and change nothing") {
   check_refused(e, e.insert_at_distance(nan), ErrorCode::kNotFinite, "edit: insert at distance");
   check_refused(e, e.insert_at_distance(-1.0), ErrorCode::kOutOfRange, "edit: insert at distance");
   check_refused(e, e.insert_at_distance(1e9), ErrorCode::kOutOfRange, "edit: insert at distance");
+  // Finite but too large: the re-bake refuses it (the numbers overflow), and the edit is undone.
+  check_refused(e, e.move_point(3, {1e300, 0, 0}), ErrorCode::kOutOfRange, "edit: move point");
+  check_refused(e, e.insert_point(4, {0, -1e300, 0}), ErrorCode::kOutOfRange, "edit: insert point");
   CHECK(e.path().get() == path.get());
   CHECK(e.frames().get() == frames.get());
   CHECK(e.raw().points == raw.points);

@@ -39,12 +39,15 @@ Result<PathEditor> PathEditor::create(RawPath raw, const BuildOptions& options) 
   return e;
 }
 
-Status PathEditor::commit_changes(RawPath edited, const SegmentChange* changes, std::size_t count) {
+Status PathEditor::commit_changes(const SegmentChange* changes, std::size_t count, const char* what, const Undo& undo) {
   std::shared_ptr<const BakedPath> path = path_;
   std::size_t rebaked = 0;
   for (std::size_t c = 0; c < count; ++c) {
-    Result<BakedPath> next = rebuild_path(*path, edited, changes[c], options_);
-    if (!next) return next.status();
+    Result<BakedPath> next = rebuild_path(*path, raw_, changes[c], options_);
+    if (!next) {
+      undo(raw_);
+      return Status(next.status().code(), next.status().location(), std::string("edit: ") + what + ": " + next.status().message());
+    }
     path = std::make_shared<const BakedPath>(std::move(next).value());
     rebaked += changes[c].inserted;
   }
@@ -53,48 +56,48 @@ Status PathEditor::commit_changes(RawPath edited, const SegmentChange* changes, 
       RotationMinimizingFrames::edited(*frames_, *path, changes[0].first, changes[0].removed, changes[0].inserted));
   for (std::size_t c = 1; c < count; ++c)
     *frames = RotationMinimizingFrames::edited(*frames, *path, changes[c].first, changes[c].removed, changes[c].inserted);
-  raw_ = std::move(edited);
   path_ = std::move(path);
   frames_ = std::move(frames);
   last_rebaked_ = rebaked;
   return Status();
 }
 
-Status PathEditor::rebuild_all(RawPath edited, const char* what) {
-  Result<BakedPath> baked = build_path(edited, options_);
-  if (!baked)
+Status PathEditor::rebuild_all(const char* what, const Undo& undo) {
+  Result<BakedPath> baked = build_path(raw_, options_);
+  if (!baked) {
+    undo(raw_);
     return Status(baked.status().code(), baked.status().location(), std::string("edit: ") + what + ": " + baked.status().message());
+  }
   path_ = std::make_shared<const BakedPath>(std::move(baked).value());
   frames_ = make_frame_table(*path_);
-  last_rebaked_ = edited.segment_count();
-  raw_ = std::move(edited);
+  last_rebaked_ = raw_.segment_count();
   return Status();
 }
 
-Status PathEditor::commit(RawPath edited, std::ptrdiff_t index, int delta, const char* what) {
-  const std::size_t n_old = raw_.segment_count(), n_new = edited.segment_count();
-  if (n_old < kSmallPath || n_new < kSmallPath) return rebuild_all(std::move(edited), what);
+Status PathEditor::commit(std::ptrdiff_t index, int delta, const char* what, const Undo& undo) {
+  const std::size_t n_new = raw_.segment_count();
+  const std::size_t n_old = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(n_new) - delta);
+  if (n_old < kSmallPath || n_new < kSmallPath) return rebuild_all(what, undo);
   // The segments that read the point (in the numbering where it exists: new for an insert, old
   // for a remove): i - 2 .. i + 1 or i - 1 .. i.
-  const std::ptrdiff_t lo_a = index - (reads_neighbours(raw_) ? 2 : 1), hi_a = index + (reads_neighbours(raw_) ? 2 : 1);
+  const std::ptrdiff_t reach = reads_neighbours(raw_) ? 2 : 1;
+  const std::ptrdiff_t lo_a = index - reach, hi_a = index + reach;
   const std::ptrdiff_t n_ref = static_cast<std::ptrdiff_t>(delta < 0 ? n_old : n_new);
   const std::ptrdiff_t lo = std::max<std::ptrdiff_t>(lo_a, 0), hi = std::min(hi_a, n_ref);
   const std::size_t len = static_cast<std::size_t>(hi - lo);
-  SegmentChange changes[2];
+  SegmentChange changes[3];
   std::size_t count = 1;
   changes[0].first = static_cast<std::size_t>(lo);
   changes[0].removed = delta > 0 ? len - 1 : len;
   changes[0].inserted = delta < 0 ? len - 1 : len;
-  if (edited.closed) {
+  if (raw_.closed) {
     // The part of the window past the seam, in the final numbering (count-neutral).
     const std::ptrdiff_t n_final = static_cast<std::ptrdiff_t>(n_new);
     if (lo_a < 0) changes[count++] = {static_cast<std::size_t>(n_final + lo_a), static_cast<std::size_t>(-lo_a),
                                       static_cast<std::size_t>(-lo_a)};
     if (hi_a > n_ref) changes[count++] = {0, static_cast<std::size_t>(hi_a - n_ref), static_cast<std::size_t>(hi_a - n_ref)};
   }
-  Status s = commit_changes(std::move(edited), changes, std::min<std::size_t>(count, 2));
-  if (!s) return Status(s.code(), s.location(), std::string("edit: ") + what + ": " + s.message());
-  return s;
+  return commit_changes(changes, count, what, undo);
 }
 
 namespace {
@@ -121,62 +124,65 @@ Status check_distinct(const RawPath& raw, const char* what, std::size_t i, std::
 
 }  // namespace
 
+namespace {
+
+// An undo that puts the whole raw path back (the Bézier edits, which move several points).
+PathEditor::Undo restore(RawPath before) {
+  return [before = std::move(before)](RawPath& raw) { raw = before; };
+}
+
+}  // namespace
+
 Status PathEditor::move_point(std::size_t i, const glm::dvec3& p) {
   const char* what = "move point";
   const std::size_t n = raw_.points.size();
   if (i >= n) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(n) + " points");
   if (Status s = check_point(raw_, what, i, p); !s) return s;
-  RawPath edited = raw_;
-  edited.points[i] = p;
-  if (i > 0 || edited.closed)
-    if (Status s = check_distinct(edited, what, i, i + n - 1, i); !s) return s;
-  if (i + 1 < n || edited.closed)
-    if (Status s = check_distinct(edited, what, i, i, i + 1); !s) return s;
+  const glm::dvec3 old = raw_.points[i];
+  const Undo undo = [i, old](RawPath& raw) { raw.points[i] = old; };
+  raw_.points[i] = p;
+  Status distinct;
+  if (i > 0 || raw_.closed) distinct = check_distinct(raw_, what, i, i + n - 1, i);
+  if (distinct && (i + 1 < n || raw_.closed)) distinct = check_distinct(raw_, what, i, i, i + 1);
+  if (!distinct) {
+    undo(raw_);
+    return distinct;
+  }
   if (raw_.kind == PathKind::kBezier) {
     // Control point i belongs to segment i / 3, and an anchor (i % 3 == 0) to the one before too.
     const std::size_t segments = raw_.segment_count();
     const std::size_t s = std::min(i / 3, segments - 1);
     const std::size_t first = i % 3 == 0 && i > 0 ? i / 3 - 1 : s;
     const std::size_t last = i % 3 == 0 ? std::min(i / 3, segments - 1) : s;
-    if (segments < kSmallPath || (raw_.closed && i == 0)) return rebuild_all(std::move(edited), what);
+    if (segments < kSmallPath || (raw_.closed && i == 0)) return rebuild_all(what, undo);
     const SegmentChange change{first, last - first + 1, last - first + 1};
-    Status st = commit_changes(std::move(edited), &change, 1);
-    return st ? st : Status(st.code(), st.location(), at(what, i) + ": " + st.message());
+    return commit_changes(&change, 1, what, undo);
   }
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), 0, what);
+  return commit(static_cast<std::ptrdiff_t>(i), 0, what, undo);
+}
+
+Status PathEditor::set_tangent_in(std::vector<glm::dvec3> RawPath::*field, const char* field_name, const char* what,
+                                  std::size_t i, const glm::dvec3& tangent) {
+  const std::vector<glm::dvec3>& list = raw_.*field;
+  if (raw_.kind != PathKind::kHermite || list.empty())
+    return bad(ErrorCode::kUnsupported, what, i, std::string("the path has no `") + field_name + "` (a hermite path's)");
+  if (i >= list.size()) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(list.size()) + " " + field_name);
+  if (!finite3(tangent)) return bad(ErrorCode::kNotFinite, what, i, "tangents must be finite");
+  const glm::dvec3 old = list[i];
+  (raw_.*field)[i] = tangent;
+  return commit(static_cast<std::ptrdiff_t>(i), 0, what, [field, i, old](RawPath& raw) { (raw.*field)[i] = old; });
 }
 
 Status PathEditor::set_tangent(std::size_t i, const glm::dvec3& tangent) {
-  const char* what = "set tangent";
-  if (raw_.kind != PathKind::kHermite || raw_.tangents.empty())
-    return bad(ErrorCode::kUnsupported, what, i, "the path has no `tangents` (a hermite path with one tangent per point)");
-  if (i >= raw_.tangents.size()) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(raw_.tangents.size()) + " tangents");
-  if (!finite3(tangent)) return bad(ErrorCode::kNotFinite, what, i, "tangents must be finite");
-  RawPath edited = raw_;
-  edited.tangents[i] = tangent;
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), 0, what);
+  return set_tangent_in(&RawPath::tangents, "tangents", "set tangent", i, tangent);
 }
 
 Status PathEditor::set_in_tangent(std::size_t i, const glm::dvec3& tangent) {
-  const char* what = "set in tangent";
-  if (raw_.kind != PathKind::kHermite || raw_.in_tangents.empty())
-    return bad(ErrorCode::kUnsupported, what, i, "the path has no `in_tangents`");
-  if (i >= raw_.in_tangents.size()) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(raw_.in_tangents.size()) + " in tangents");
-  if (!finite3(tangent)) return bad(ErrorCode::kNotFinite, what, i, "tangents must be finite");
-  RawPath edited = raw_;
-  edited.in_tangents[i] = tangent;
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), 0, what);
+  return set_tangent_in(&RawPath::in_tangents, "in_tangents", "set in tangent", i, tangent);
 }
 
 Status PathEditor::set_out_tangent(std::size_t i, const glm::dvec3& tangent) {
-  const char* what = "set out tangent";
-  if (raw_.kind != PathKind::kHermite || raw_.out_tangents.empty())
-    return bad(ErrorCode::kUnsupported, what, i, "the path has no `out_tangents`");
-  if (i >= raw_.out_tangents.size()) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(raw_.out_tangents.size()) + " out tangents");
-  if (!finite3(tangent)) return bad(ErrorCode::kNotFinite, what, i, "tangents must be finite");
-  RawPath edited = raw_;
-  edited.out_tangents[i] = tangent;
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), 0, what);
+  return set_tangent_in(&RawPath::out_tangents, "out_tangents", "set out tangent", i, tangent);
 }
 
 Status PathEditor::set_time(std::size_t i, double time) {
@@ -187,99 +193,139 @@ Status PathEditor::set_time(std::size_t i, double time) {
   if (!std::isfinite(time)) return bad(ErrorCode::kNotFinite, what, i, "times must be finite");
   if ((i > 0 && !(time > raw_.times[i - 1])) || (i + 1 < n && !(time < raw_.times[i + 1])))
     return bad(ErrorCode::kNotIncreasing, what, i, "times must strictly increase: keep it between its neighbours");
-  RawPath edited = raw_;
-  edited.times[i] = time;
+  const double old = raw_.times[i];
+  raw_.times[i] = time;
   // A step or linear path's segments do not read times, but the time steps are checked per segment.
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(std::min(i, raw_.segment_count())), 0, what);
+  return commit(static_cast<std::ptrdiff_t>(std::min(i, raw_.segment_count())), 0, what,
+                [i, old](RawPath& raw) { raw.times[i] = old; });
+}
+
+Status PathEditor::remove_bezier_anchor(std::size_t i) {
+  const char* what = "remove point";
+  // Anchor i and its two handles; the neighbouring segments merge (keeping their outer handles).
+  const std::size_t n = raw_.segment_count();
+  const std::size_t knots = raw_.closed ? n : n + 1;
+  if (i >= knots) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(knots) + " anchors");
+  if (raw_.points.size() < raw_.minimum_points() + 3)
+    return bad(ErrorCode::kTooFewPoints, what, i, "a bezier path keeps at least one segment");
+  const Undo undo = restore(raw_);
+  std::vector<glm::dvec3>& points = raw_.points;
+  std::vector<double>& times = raw_.times;
+  if (raw_.closed && i == 0) {
+    // The loop now starts at anchor 1: drop anchor 0 and its handles, then move anchor 1's
+    // in-handle (now the first point) to the end, where the loop closes.
+    points.erase(points.begin(), points.begin() + 2);
+    points.pop_back();
+    std::rotate(points.begin(), points.begin() + 1, points.end());
+    if (!times.empty()) {
+      const double first_interval = times[1] - times[0];
+      times.erase(times.begin());
+      times.back() += first_interval;
+    }
+    return rebuild_all(what, undo);  // the loop's start moved: a full rebuild
+  }
+  const bool last = !raw_.closed && i + 1 == knots;
+  const std::size_t from = i == 0 ? 0 : last ? 3 * i - 2 : 3 * i - 1;
+  points.erase(points.begin() + static_cast<std::ptrdiff_t>(from), points.begin() + static_cast<std::ptrdiff_t>(from + 3));
+  if (!times.empty()) times.erase(times.begin() + static_cast<std::ptrdiff_t>(i));
+  if (n < kSmallPath) return rebuild_all(what, undo);
+  const bool end = i == 0 || last;  // the first or last segment goes; else two merge into one
+  const SegmentChange change{i == 0 ? 0 : i - 1, end ? 1u : 2u, end ? 0u : 1u};
+  return commit_changes(&change, 1, what, undo);
 }
 
 Status PathEditor::remove_point(std::size_t i) {
   const char* what = "remove point";
-  if (raw_.kind == PathKind::kBezier) {
-    // Anchor i and its two handles; the neighbouring segments merge (keeping their outer handles).
-    const std::size_t knots = raw_.closed ? raw_.segment_count() : raw_.segment_count() + 1;
-    if (i >= knots) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(knots) + " anchors");
-    if (raw_.points.size() < raw_.minimum_points() + 3)
-      return bad(ErrorCode::kTooFewPoints, what, i, "a bezier path keeps at least one segment");
-    RawPath edited = raw_;
-    const std::size_t n = raw_.segment_count();
-    std::size_t from = i == 0 ? 0 : 3 * i - 1;
-    if (!raw_.closed && i + 1 == knots) from = 3 * i - 2;
-    if (raw_.closed && i == 0) {
-      // The loop now starts at anchor 1: drop anchor 0's handles and itself, then move anchor 1's
-      // in-handle (now the first point) to the end, where the loop closes.
-      edited.points.erase(edited.points.begin(), edited.points.begin() + 2);
-      edited.points.pop_back();
-      std::rotate(edited.points.begin(), edited.points.begin() + 1, edited.points.end());
-      if (!edited.times.empty()) {
-        const std::vector<double>& t = raw_.times;
-        edited.times.assign(t.begin() + 1, t.end() - 1);
-        edited.times.push_back(t.back() + (t[1] - t[0]));
-      }
-      return rebuild_all(std::move(edited), what);  // the loop's start moved: a full rebuild
-    }
-    edited.points.erase(edited.points.begin() + static_cast<std::ptrdiff_t>(from),
-                        edited.points.begin() + static_cast<std::ptrdiff_t>(from + 3));
-    if (!edited.times.empty()) edited.times.erase(edited.times.begin() + static_cast<std::ptrdiff_t>(i));
-    SegmentChange change{i == 0 ? 0 : i - 1, i == 0 || (!raw_.closed && i + 1 == knots) ? 1u : 2u, 0};
-    if (i + 1 == knots && !raw_.closed) change.first = n - 1;
-    change.inserted = change.removed - 1;
-    if (n < kSmallPath) return rebuild_all(std::move(edited), what);
-    Status st = commit_changes(std::move(edited), &change, 1);
-    return st ? st : Status(st.code(), st.location(), at(what, i) + ": " + st.message());
-  }
+  if (raw_.kind == PathKind::kBezier) return remove_bezier_anchor(i);
   const std::size_t n = raw_.points.size();
   if (i >= n) return bad(ErrorCode::kOutOfRange, what, i, "the path has " + std::to_string(n) + " points");
   if (n <= raw_.minimum_points())
     return bad(ErrorCode::kTooFewPoints, what, i,
                std::string("a ") + path_kind_name(raw_.kind) + " path needs at least " +
                    std::to_string(raw_.minimum_points()) + " points");
-  RawPath edited = raw_;
-  edited.points.erase(edited.points.begin() + static_cast<std::ptrdiff_t>(i));
-  const auto erase_at = [i](std::vector<glm::dvec3>& v) {
-    if (!v.empty()) v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
+  // What the point takes with it, to put back if the edit fails.
+  struct Removed {
+    glm::dvec3 point, tangent, in, out;
+    double time = 0.0;
+  } removed;
+  const auto take = [i](auto& v, auto* out) {
+    if (v.empty()) return;
+    *out = v[i];
+    v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
   };
-  erase_at(edited.tangents);
-  erase_at(edited.in_tangents);
-  erase_at(edited.out_tangents);
-  if (!edited.times.empty()) edited.times.erase(edited.times.begin() + static_cast<std::ptrdiff_t>(i));
-  if (i > 0 && (i < edited.points.size() || edited.closed))
-    if (Status s = check_distinct(edited, what, i, i - 1 + edited.points.size(), i); !s) return s;
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), -1, what);
+  take(raw_.points, &removed.point);
+  take(raw_.tangents, &removed.tangent);
+  take(raw_.in_tangents, &removed.in);
+  take(raw_.out_tangents, &removed.out);
+  take(raw_.times, &removed.time);
+  const Undo undo = [i, removed](RawPath& raw) {
+    const auto put = [i](auto& v, const auto& value) { v.insert(v.begin() + static_cast<std::ptrdiff_t>(i), value); };
+    put(raw.points, removed.point);
+    if (!raw.tangents.empty()) put(raw.tangents, removed.tangent);
+    if (!raw.in_tangents.empty()) put(raw.in_tangents, removed.in);
+    if (!raw.out_tangents.empty()) put(raw.out_tangents, removed.out);
+    if (!raw.times.empty()) put(raw.times, removed.time);
+  };
+  if (i > 0 && (i < raw_.points.size() || raw_.closed))
+    if (Status s = check_distinct(raw_, what, i, i - 1 + raw_.points.size(), i); !s) {
+      undo(raw_);
+      return s;
+    }
+  return commit(static_cast<std::ptrdiff_t>(i), -1, what, undo);
 }
+
+Status PathEditor::insert_bezier_anchor(std::size_t i, const glm::dvec3& p, double time) {
+  const char* what = "insert point";
+  const std::size_t n = raw_.segment_count();
+  const std::size_t knots = raw_.closed ? n : n + 1;
+  if (i == 0 || i >= (raw_.closed ? knots + 1 : knots))
+    return bad(ErrorCode::kOutOfRange, what, i,
+               "a new anchor goes between two anchors: 1 .. " + std::to_string(raw_.closed ? knots : knots - 1));
+  double t = time;
+  if (!raw_.times.empty()) {
+    if (std::isnan(t)) t = 0.5 * (raw_.times[i - 1] + raw_.times[i]);
+    if (!(t > raw_.times[i - 1] && t < raw_.times[i]))
+      return bad(ErrorCode::kNotIncreasing, what, i, "times must strictly increase: the new time goes between its neighbours'");
+  }
+  const Undo undo = restore(raw_);
+  // Splits segment i - 1 at the new anchor; its outer handles stay, the new ones lie along the chord.
+  const std::size_t count = raw_.points.size();
+  const glm::dvec3 h = (raw_.points[(3 * i) % count] - raw_.points[3 * (i - 1)]) / 6.0;
+  const glm::dvec3 added[3] = {p - h, p, p + h};
+  raw_.points.insert(raw_.points.begin() + static_cast<std::ptrdiff_t>(3 * i - 1), added, added + 3);
+  if (!raw_.times.empty()) raw_.times.insert(raw_.times.begin() + static_cast<std::ptrdiff_t>(i), t);
+  if (n < kSmallPath) return rebuild_all(what, undo);
+  const SegmentChange change{i - 1, 1, 2};
+  return commit_changes(&change, 1, what, undo);
+}
+
+namespace {
+
+// The Catmull-Rom rule's tangent at new point i of `raw` (per second with times, else per unit of
+// the knot parameter); one-sided at an open path's ends.
+glm::dvec3 default_tangent(const RawPath& raw, std::size_t i) {
+  const std::size_t count = raw.points.size();
+  const glm::dvec3 p = raw.points[i];
+  const bool first = i == 0 && !raw.closed, last = i + 1 == count && !raw.closed;
+  const glm::dvec3 before = raw.points[(i + count - 1) % count], after = raw.points[(i + 1) % count];
+  const std::vector<double>& t = raw.times;
+  if (t.empty()) return first ? after - p : last ? p - before : 0.5 * (after - before);
+  if (i == 0) return (after - p) / (t[1] - t[0]);
+  if (last) return (p - before) / (t[i] - t[i - 1]);
+  return (after - before) / (t[i + 1] - t[i - 1]);
+}
+
+}  // namespace
 
 Status PathEditor::insert_point(std::size_t i, const glm::dvec3& p, double time, const glm::dvec3& tangent) {
   const char* what = "insert point";
   if (Status s = check_point(raw_, what, i, p); !s) return s;
-  RawPath edited = raw_;
-  if (raw_.kind == PathKind::kBezier) {
-    const std::size_t n = raw_.segment_count();
-    const std::size_t knots = raw_.closed ? n : n + 1;
-    if (i == 0 || i >= (raw_.closed ? knots + 1 : knots))
-      return bad(ErrorCode::kOutOfRange, what, i, "a new anchor goes between two anchors: 1 .. " + std::to_string(raw_.closed ? knots : knots - 1));
-    // Splits segment i - 1 at the new anchor; its outer handles stay, the new ones lie along the chord.
-    const std::size_t count = raw_.points.size();
-    const glm::dvec3 a = raw_.points[3 * (i - 1)], b = raw_.points[(3 * i) % count];
-    const glm::dvec3 h = (b - a) / 6.0;
-    const std::vector<glm::dvec3> added = {p - h, p, p + h};
-    edited.points.insert(edited.points.begin() + static_cast<std::ptrdiff_t>(3 * i - 1), added.begin(), added.end());
-    if (!edited.times.empty()) {
-      const double t = std::isnan(time) ? 0.5 * (raw_.times[i - 1] + raw_.times[i]) : time;
-      if (!(t > raw_.times[i - 1] && t < raw_.times[i]))
-        return bad(ErrorCode::kNotIncreasing, what, i, "times must strictly increase: the new time goes between its neighbours'");
-      edited.times.insert(edited.times.begin() + static_cast<std::ptrdiff_t>(i), t);
-    }
-    const SegmentChange change{i - 1, 1, 2};
-    if (n < kSmallPath) return rebuild_all(std::move(edited), what);
-    Status st = commit_changes(std::move(edited), &change, 1);
-    return st ? st : Status(st.code(), st.location(), at(what, i) + ": " + st.message());
-  }
+  if (raw_.kind == PathKind::kBezier) return insert_bezier_anchor(i, p, time);
   const std::size_t n = raw_.points.size();
   if (i > n) return bad(ErrorCode::kOutOfRange, what, i, "a new point goes at 0 .. " + std::to_string(n));
-  edited.points.insert(edited.points.begin() + static_cast<std::ptrdiff_t>(i), p);
+  double value = time;
   if (!raw_.times.empty()) {
     const std::vector<double>& t = raw_.times;
-    double value = time;
     if (std::isnan(value)) {
       if (i == 0) value = t[0] - (t[1] - t[0]);
       else if (i >= t.size()) value = t.back() + (t.back() - t[t.size() - 2]);
@@ -288,43 +334,38 @@ Status PathEditor::insert_point(std::size_t i, const glm::dvec3& p, double time,
     if (!std::isfinite(value)) return bad(ErrorCode::kNotFinite, what, i, "times must be finite");
     if ((i > 0 && !(value > t[i - 1])) || (i < t.size() && !(value < t[i])))
       return bad(ErrorCode::kNotIncreasing, what, i, "times must strictly increase: the new time goes between its neighbours'");
-    edited.times.insert(edited.times.begin() + static_cast<std::ptrdiff_t>(i), value);
   }
-  const bool has_tangents = !raw_.tangents.empty() || !raw_.in_tangents.empty();
-  if (has_tangents) {
-    glm::dvec3 m = tangent;
-    if (!finite3(m)) {
-      // The Catmull-Rom rule's tangent at the new point (per second with times, else per unit of
-      // the knot parameter); one-sided at an open path's ends.
-      const std::size_t count = edited.points.size();
-      const bool first = i == 0 && !edited.closed, last = i + 1 == count && !edited.closed;
-      const glm::dvec3 before = edited.points[(i + count - 1) % count], after = edited.points[(i + 1) % count];
-      const std::vector<double>& t = edited.times;
-      if (t.empty()) {
-        m = first ? after - p : last ? p - before : 0.5 * (after - before);
-      } else if (first || i == 0) {
-        m = (after - p) / (t[1] - t[0]);
-      } else if (last) {
-        m = (p - before) / (t[i] - t[i - 1]);
-      } else {
-        m = (after - before) / (t[i + 1] - t[i - 1]);
-      }
+  const auto at_i = [i](auto& v) { return v.begin() + static_cast<std::ptrdiff_t>(i); };
+  raw_.points.insert(at_i(raw_.points), p);
+  if (!raw_.times.empty()) raw_.times.insert(at_i(raw_.times), value);
+  const bool tangents = !raw_.tangents.empty(), pairs = !raw_.in_tangents.empty();
+  if (tangents || pairs) {
+    const glm::dvec3 m = finite3(tangent) ? tangent : default_tangent(raw_, i);
+    if (tangents) raw_.tangents.insert(at_i(raw_.tangents), m);
+    if (pairs) {
+      raw_.in_tangents.insert(at_i(raw_.in_tangents), m);
+      raw_.out_tangents.insert(at_i(raw_.out_tangents), m);
     }
-    const auto insert_at = [i, &m](std::vector<glm::dvec3>& v) {
-      if (!v.empty()) v.insert(v.begin() + static_cast<std::ptrdiff_t>(i), m);
+  }
+  const Undo undo = [i](RawPath& raw) {
+    const auto erase = [i](auto& v) {
+      if (!v.empty()) v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
     };
-    insert_at(edited.tangents);
-    insert_at(edited.in_tangents);
-    insert_at(edited.out_tangents);
+    erase(raw.points);
+    erase(raw.times);
+    erase(raw.tangents);
+    erase(raw.in_tangents);
+    erase(raw.out_tangents);
+  };
+  const std::size_t count = raw_.points.size();
+  Status distinct;
+  if (i > 0 || raw_.closed) distinct = check_distinct(raw_, what, i, i + count - 1, i);
+  if (distinct && (i + 1 < count || raw_.closed)) distinct = check_distinct(raw_, what, i, i, i + 1);
+  if (!distinct) {
+    undo(raw_);
+    return distinct;
   }
-  {
-    const std::size_t count = edited.points.size();
-    if (i > 0 || edited.closed)
-      if (Status s = check_distinct(edited, what, i, i + count - 1, i); !s) return s;
-    if (i + 1 < count || edited.closed)
-      if (Status s = check_distinct(edited, what, i, i, i + 1); !s) return s;
-  }
-  return commit(std::move(edited), static_cast<std::ptrdiff_t>(i), +1, what);
+  return commit(static_cast<std::ptrdiff_t>(i), +1, what, undo);
 }
 
 Status PathEditor::insert_at_distance(double distance) {
@@ -347,18 +388,15 @@ Status PathEditor::insert_at_distance(double distance) {
     // de Casteljau: the two halves are the same curve.
     BezierSegment left, right;
     split(path.segment(seg), u, &left, &right);
-    RawPath edited = raw_;
-    const std::size_t count = raw_.points.size();
-    edited.points[3 * seg + 1] = left.p[1];
-    edited.points[3 * seg + 2] = left.p[2];
-    const std::vector<glm::dvec3> added = {left.p[3], right.p[1], right.p[2]};
-    (void)count;
-    edited.points.insert(edited.points.begin() + static_cast<std::ptrdiff_t>(3 * seg + 3), added.begin(), added.end());
-    if (!edited.times.empty())
-      edited.times.insert(edited.times.begin() + static_cast<std::ptrdiff_t>(seg + 1), path.time_of(loc));
+    const Undo undo = restore(raw_);
+    raw_.points[3 * seg + 1] = left.p[1];
+    raw_.points[3 * seg + 2] = left.p[2];
+    const glm::dvec3 added[3] = {left.p[3], right.p[1], right.p[2]};
+    raw_.points.insert(raw_.points.begin() + static_cast<std::ptrdiff_t>(3 * seg + 3), added, added + 3);
+    if (!raw_.times.empty()) raw_.times.insert(raw_.times.begin() + static_cast<std::ptrdiff_t>(seg + 1), path.time_of(loc));
+    if (raw_.segment_count() < kSmallPath + 1) return rebuild_all(what, undo);
     const SegmentChange change{seg, 1, 2};
-    if (raw_.segment_count() < kSmallPath) return rebuild_all(std::move(edited), what);
-    return commit_changes(std::move(edited), &change, 1);
+    return commit_changes(&change, 1, what, undo);
   }
   const double time = raw_.times.empty() ? std::numeric_limits<double>::quiet_NaN() : path.time_of(loc);
   glm::dvec3 point = p;

@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -58,14 +60,22 @@ class PathEditor {
   /// Time of knot i (a path with times); must stay strictly between its neighbours.
   Status set_time(std::size_t i, double time);
 
+ /// Puts the raw path back after an edit that failed to bake (internal).
+  using Undo = std::function<void(RawPath&)>;
+
  private:
   PathEditor() = default;
-  // Re-bakes for `edited` (already checked) where the points near `index` changed; `delta` is the
-  // change in point count (+1 insert, -1 remove, 0 otherwise; Bézier by anchors).
-  Status commit(RawPath edited, std::ptrdiff_t index, int delta, const char* what);
-  Status commit_changes(RawPath edited, const SegmentChange* changes, std::size_t count);
-  // A full build of `edited` (small paths, and edits that move a closed Bézier loop's start).
-  Status rebuild_all(RawPath edited, const char* what);
+  // raw_ already holds the edit (checked locally). commit() re-bakes the segments that read point
+  // `index` (in the numbering where it exists; `delta` is the change in point count: +1 insert,
+  // -1 remove, 0 otherwise); commit_changes() the given windows; rebuild_all() everything (small
+  // paths, and edits that move a closed Bézier loop's start). On failure they undo raw_.
+  Status commit(std::ptrdiff_t index, int delta, const char* what, const Undo& undo);
+  Status commit_changes(const SegmentChange* changes, std::size_t count, const char* what, const Undo& undo);
+  Status rebuild_all(const char* what, const Undo& undo);
+  Status set_tangent_in(std::vector<glm::dvec3> RawPath::*field, const char* field_name, const char* what, std::size_t i,
+                        const glm::dvec3& tangent);
+  Status insert_bezier_anchor(std::size_t i, const glm::dvec3& p, double time);
+  Status remove_bezier_anchor(std::size_t i);
 
   RawPath raw_;
   BuildOptions options_;
