@@ -218,7 +218,7 @@ bool measure_segment(const BezierSegment& segment, const ArcLengthOptions& optio
 }
 
 // Segments per chunk in a full build, and the size past which an edited chunk is split.
-constexpr std::size_t kChunkSegments = 64;
+constexpr std::size_t kChunkSegments = 16;
 constexpr std::size_t kChunkSplit = 2 * kChunkSegments;
 
 // The chunk's own index: its relative distances (a sum over its segments alone) -> entry. Only a
@@ -390,14 +390,13 @@ Result<ArcLengthTable> ArcLengthTable::replaced(const ArcLengthTable& old, std::
   }
   for (std::size_t c = c_lo; c < t.chunks_.size(); ++c)
     for (const detail::SegmentRecord& r : t.chunks_[c]->segments) t.records_.push_back(&r);
-  t.knot_distances_.resize(count + 1);
-  std::copy(old.knot_distances_.begin(), old.knot_distances_.begin() + static_cast<std::ptrdiff_t>(first + 1),
-            t.knot_distances_.begin());
+  t.knot_distances_.reserve(count + 1);
+  t.knot_distances_.assign(old.knot_distances_.begin(), old.knot_distances_.begin() + static_cast<std::ptrdiff_t>(first + 1));
   // One prefix sum in segment order, from the first changed segment: the same additions as a full build.
   double cumulative = t.knot_distances_[first];
   for (std::size_t i = first; i < count; ++i) {
     cumulative += t.records_[i]->length;
-    t.knot_distances_[i + 1] = cumulative;
+    t.knot_distances_.push_back(cumulative);
   }
   t.total_ = cumulative;
   if (!std::isfinite(t.total_)) return refusal(options, count, 0, count, true);

@@ -58,8 +58,9 @@ class PathBuilderAccess {
     if (!arc) return Status(arc.status().code(), "", "path \"" + raw.name + "\": " + arc.status().message());
     // Control points up to DBL_MAX are finite, but speeds (square roots of sums of squares) overflow
     // from about 1e154: the length then is not finite and no distance could be located.
+    // The distances only grow, so the total is finite unless one of them is not (then find it).
     const std::vector<double>& knot_distances = arc->knot_distances();
-    for (std::size_t k = 1; k < knot_distances.size(); ++k)
+    for (std::size_t k = 1; !std::isfinite(arc->length()) && k < knot_distances.size(); ++k)
       if (!std::isfinite(knot_distances[k]))
         return Status(ErrorCode::kOutOfRange, segment_location(raw, k - 1),
                       "the length of segment " + std::to_string(k - 1) + " overflows a double (coordinates too large)");

@@ -125,7 +125,7 @@ struct RotationMinimizingFrames::Chunk {
 
 namespace {
 
-constexpr std::size_t kFrameChunkSegments = 64;
+constexpr std::size_t kFrameChunkSegments = 16;
 
 // Segment j's frames from its own seed (its start tangent's perpendicular nearest `up`, +Z where up
 // is along the tangent) and, when a segment follows, the join onto that segment's seed.
@@ -291,9 +291,9 @@ RotationMinimizingFrames RotationMinimizingFrames::edited(const RotationMinimizi
   t.length_ = path.length();
   t.chunks_.assign(old.chunks_.begin(), old.chunks_.begin() + static_cast<std::ptrdiff_t>(c_lo));
   t.chunk_first_.assign(old.chunk_first_.begin(), old.chunk_first_.begin() + static_cast<std::ptrdiff_t>(c_lo));
+  t.placements_.reserve(n);
+  t.placements_.assign(old.placements_.begin(), old.placements_.begin() + static_cast<std::ptrdiff_t>(std::min(lo, old_n)));
   t.placements_.resize(n);
-  std::copy(old.placements_.begin(), old.placements_.begin() + static_cast<std::ptrdiff_t>(std::min(lo, old_n)),
-            t.placements_.begin());
   const std::size_t run = seg_hi - seg_lo;
   const std::size_t pieces = std::max<std::size_t>(1, (run + kFrameChunkSegments - 1) / kFrameChunkSegments);
   const std::size_t per_piece = run <= 2 * kFrameChunkSegments ? std::max<std::size_t>(run, 1) : (run + pieces - 1) / pieces;
