@@ -209,11 +209,11 @@ TEST_SUITE("RailContracts") {
       std::uint64_t hash;
     };
     const Golden golden[] = {
-        {"rmf", 0x196d76f877fcad5bull},
-        {"rmf-loop", 0xad943d130d07f232ull},
-        {"tangent", 0x5c5a14b5331ab406ull},
-        {"look-at", 0x2e2518e4b372b070ull},
-        {"look-at-rail", 0x89eb60170f14ff40ull},
+        {"rmf", 0xf1c4c3ffdc2d7143ull},
+        {"rmf-loop", 0xb98d4ce4fc1ad7bcull},
+        {"tangent", 0x8fdb974f4f319d04ull},
+        {"look-at", 0xb17c6018e1fd07caull},
+        {"look-at-rail", 0x5d20f3e94c70ace5ull},
         {"keys", 0x9b8900b967032b96ull},
         {"keys-cubic", 0xc3b0a21c7a567e8dull},
     };

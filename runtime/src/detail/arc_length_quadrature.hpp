@@ -48,6 +48,11 @@ double gauss_length(const Hodograph& h, double a, double b) noexcept;
 /// estimate `whole` of the interval; depth-capped at 30 and limited to 4096 bisections in all, so
 /// it ends quickly even where noise in the speed keeps the tolerance from being met anywhere.
 double adaptive_length(const Hodograph& h, double a, double b, double whole, double tolerance, int depth = 0) noexcept;
+/// Adaptive 15-point Gauss-Kronrod over [a, b] to an absolute `tolerance` (the embedded 7-point
+/// Gauss rule's difference, halved per bisection); capped as adaptive_length. Half the speed
+/// evaluations of a 10-point estimate checked against its halves, for the same accuracy on the
+/// smooth spans where the table needs lengths.
+double kronrod_adaptive_length(const Hodograph& h, double a, double b, double tolerance) noexcept;
 
 /// Length of the segment over [u0, u1] (0 <= u0 <= u1 <= 1), to `relative_tolerance` of the larger
 /// of the 10-point estimate and the chord (a near-cusp cannot hide the chord); a degenerate or

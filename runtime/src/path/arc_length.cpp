@@ -16,7 +16,7 @@ namespace {
 using detail::dot;
 using detail::norm;
 
-using detail::adaptive_length;
+using detail::kronrod_adaptive_length;
 using detail::gauss_length;
 using detail::Hodograph;
 
@@ -64,9 +64,7 @@ struct Builder {
   double max_error = 0.0;
   double emitted_length = 0.0;  // sum of the emitted sub-intervals: the segment's length
 
-  double length(double ua, double ub) const {
-    return adaptive_length(hodograph, ua, ub, gauss_length(hodograph, ua, ub), length_tolerance, 0);
-  }
+  double length(double ua, double ub) const { return kronrod_adaptive_length(hodograph, ua, ub, length_tolerance); }
 
   // Largest |speed error| of `fit` over the check points; infinity if it turns back.
   double error_of(const Fit& fit, double ua, double du, double ds) const {
@@ -195,7 +193,7 @@ bool measure_segment(const BezierSegment& segment, const ArcLengthOptions& optio
   const double a2 = dot(hodograph.a, hodograph.a);
   const bool straight = dot(hodograph.b, hodograph.b) <= 1e-24 * a2 && dot(hodograph.c, hodograph.c) <= 1e-24 * a2;
   const double length =
-      straight ? chord : std::max(adaptive_length(hodograph, 0.0, 1.0, estimate, kLengthTolerance * scale, 0), chord);
+      straight ? chord : std::max(kronrod_adaptive_length(hodograph, 0.0, 1.0, kLengthTolerance * scale), chord);
   b.build_segment(length);
   double s = 0.0;
   for (std::size_t k = 0; k < lengths.size(); ++k) {
