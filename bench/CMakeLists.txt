@@ -39,6 +39,13 @@ target_link_libraries(bench_shared_rails PRIVATE pathrail_bench_support pathrail
 pathrail_set_warnings(bench_shared_rails)
 pathrail_set_determinism(bench_shared_rails)
 
+# Live edits: one PathEditor edit (move, insert, remove; with an rmf rail rebuilt on the result)
+# against the full rebake it replaces, on 1,000- and 10,000-point walks; bytes per segment.
+add_executable(bench_edit bench_edit.cpp)
+target_link_libraries(bench_edit PRIVATE pathrail_bench_support pathrail::tools benchmark::benchmark)
+pathrail_set_warnings(bench_edit)
+pathrail_set_determinism(bench_edit)
+
 # Callgrind: instruction counts of the sample paths. A copy of the runtime built with -O3 -mavx2
 # -mfma (its sources read from the runtime target, so the list stays in sync), a plain executable
 # (no Google Benchmark) that runs each kernel a fixed number of times between CALLGRIND_TOGGLE_COLLECT
