@@ -433,20 +433,42 @@ std::size_t ArcLengthTable::memory_bytes() const noexcept {
   return bytes;
 }
 
-double ArcLengthTable::entry_start(std::size_t chunk, std::size_t entry) const noexcept {
-  const detail::PathChunk& c = *chunks_[chunk];
-  return knot_distances_[chunk_first_[chunk] + c.entry_segment[entry]] + c.entries[entry].start;
-}
+namespace {
 
-// The last sub-interval of the chunk whose absolute start is <= distance, from a nearby one.
-ArcLengthTable::Where ArcLengthTable::scan(double distance, Where at) const noexcept {
-  const std::size_t n = chunks_[at.chunk]->entries.size();
-  while (at.entry > 0 && entry_start(at.chunk, at.entry) > distance) --at.entry;
-  while (at.entry + 1 < n && entry_start(at.chunk, at.entry + 1) <= distance) ++at.entry;
-  return at;
-}
+// What a lookup reads of one chunk: its entries, and the knot distances from its first segment on
+// (an entry's absolute start is its segment's knot distance plus its own relative start).
+struct ChunkView {
+  const detail::PathChunk* chunk;
+  const double* knots;
+  std::size_t first_segment;
+  double start(std::size_t e) const noexcept { return knots[chunk->entry_segment[e]] + chunk->entries[e].start; }
+  // The last entry whose start is <= distance, from one at or before it, or from a nearby one.
+  std::size_t forward(double distance, std::size_t e) const noexcept {
+    const std::size_t n = chunk->entries.size();
+    while (e + 1 < n && start(e + 1) <= distance) ++e;
+    return e;
+  }
+  std::size_t scan(double distance, std::size_t e) const noexcept {
+    while (e > 0 && start(e) > distance) --e;
+    return forward(distance, e);
+  }
+  void evaluate(std::size_t e, double distance, std::size_t* segment, double* u) const noexcept {
+    const std::uint16_t local = chunk->entry_segment[e];
+    const detail::Subinterval& entry = chunk->entries[e];
+    *segment = first_segment + local;
+    double sigma = (distance - (knots[local] + entry.start)) * entry.inv_length;
+    sigma = std::clamp(sigma, 0.0, 1.0);
+    const double* c = entry.c;
+    const double value = entry.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
+    // Never past the next sub-interval's start (rounding), so u is monotone in distance.
+    const bool last_of_segment = e + 1 == chunk->entries.size() || chunk->entry_segment[e + 1] != local;
+    const double upper = last_of_segment ? 1.0 : chunk->entries[e + 1].u0;
+    *u = std::clamp(value, entry.u0, upper);
+  }
+};
 
-// Distance in (0, length()) -> chunk (top index) -> sub-interval (the chunk's index) -> scan.
+}  // namespace
+
 ArcLengthTable::Where ArcLengthTable::seed(double distance) const noexcept {
   const double scaled = distance * bucket_scale_;
   std::size_t c = chunk_buckets_[scaled < static_cast<double>(chunk_buckets_.size())
@@ -454,26 +476,16 @@ ArcLengthTable::Where ArcLengthTable::seed(double distance) const noexcept {
                                      : chunk_buckets_.size() - 1];
   while (c + 1 < chunks_.size() && knot_distances_[chunk_first_[c + 1]] <= distance) ++c;
   const detail::PathChunk& chunk = *chunks_[c];
-  const double local = (distance - knot_distances_[chunk_first_[c]]) * chunk.bucket_scale;
+  const ChunkView view{&chunk, knot_distances_.data() + chunk_first_[c], chunk_first_[c]};
+  const double local = (distance - view.knots[0]) * chunk.bucket_scale;
   const std::size_t b = local < static_cast<double>(chunk.buckets.size()) ? static_cast<std::size_t>(std::max(local, 0.0))
                                                                          : chunk.buckets.size() - 1;
-  return scan(distance, {c, chunk.buckets[b]});
+  return {c, view.scan(distance, chunk.buckets[b])};
 }
 
 void ArcLengthTable::evaluate(Where at, double distance, std::size_t* segment, double* u) const noexcept {
-  const detail::PathChunk& chunk = *chunks_[at.chunk];
-  const std::size_t local = chunk.entry_segment[at.entry];
-  const detail::SegmentRecord& r = chunk.segments[local];
-  const detail::Subinterval& e = chunk.entries[at.entry];
-  *segment = chunk_first_[at.chunk] + local;
-  double sigma = (distance - (knot_distances_[*segment] + e.start)) * e.inv_length;
-  sigma = std::clamp(sigma, 0.0, 1.0);
-  const double* c = e.c;
-  const double value = e.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
-  // Never past the next sub-interval's start (rounding), so u is monotone in distance.
-  const bool last_of_segment = at.entry + 1 == r.first_entry + r.entry_count;
-  const double upper = last_of_segment ? 1.0 : chunk.entries[at.entry + 1].u0;
-  *u = std::clamp(value, e.u0, upper);
+  const ChunkView view{chunks_[at.chunk].get(), knot_distances_.data() + chunk_first_[at.chunk], chunk_first_[at.chunk]};
+  view.evaluate(at.entry, distance, segment, u);
 }
 
 void ArcLengthTable::locate(double distance, std::size_t* segment, double* u) const noexcept {
@@ -495,11 +507,21 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
     locate(distance, segment, u);
     return;
   }
-  Where at{cursor->chunk, cursor->subinterval};
-  const bool fits = at.chunk < chunks_.size() && at.entry < chunks_[at.chunk]->entries.size() &&
-                    entry_start(at.chunk, at.entry) <= distance &&
-                    (at.chunk + 1 == chunks_.size() || distance < knot_distances_[chunk_first_[at.chunk + 1]]);
-  at = fits ? scan(distance, at) : seed(distance);
+  // The cursor's chunk still holds the distance when its entry starts at or before it and the next
+  // chunk starts after it: scan from the entry. Otherwise (another table's cursor too) re-seed.
+  const std::size_t c = cursor->chunk;
+  if (c < chunks_.size()) {
+    const ChunkView view{chunks_[c].get(), knot_distances_.data() + chunk_first_[c], chunk_first_[c]};
+    const std::size_t e = cursor->subinterval;
+    if (e < view.chunk->entries.size() && view.start(e) <= distance &&
+        (c + 1 == chunks_.size() || distance < knot_distances_[chunk_first_[c + 1]])) {
+      const std::size_t at = view.forward(distance, e);
+      cursor->subinterval = static_cast<std::uint32_t>(at);
+      view.evaluate(at, distance, segment, u);
+      return;
+    }
+  }
+  const Where at = seed(distance);
   cursor->chunk = static_cast<std::uint32_t>(at.chunk);
   cursor->subinterval = static_cast<std::uint32_t>(at.entry);
   evaluate(at, distance, segment, u);

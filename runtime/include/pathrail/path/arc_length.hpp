@@ -164,8 +164,6 @@ class ArcLengthTable {
     std::size_t chunk, entry;  // entry within the chunk
   };
   Where seed(double distance) const noexcept;
-  Where scan(double distance, Where from) const noexcept;
-  double entry_start(std::size_t chunk, std::size_t entry) const noexcept;
   void evaluate(Where at, double distance, std::size_t* segment, double* u) const noexcept;
   void index_chunks();
 
