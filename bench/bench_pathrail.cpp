@@ -336,7 +336,8 @@ void measure_accuracy() {
   const std::size_t m = kUniformSamples;
   for (const UniformData& d : uniform_data()) {
     const BakedPath& path = d.fixture->path;
-    const ReferenceLengths ref = reference_lengths(path.segments());
+    const std::vector<pathrail::BezierSegment> segments = path.segments().to_vector();
+    const ReferenceLengths ref = reference_lengths(segments);
     std::vector<SegmentLocation> ours(m + 1), exact(m + 1), three(m + 1), unreal(m + 1);
     DistanceCursor cursor;
     Accuracy a;
@@ -349,10 +350,10 @@ void measure_accuracy() {
       three[k] = d.three.locate_ratio(ratio);
       unreal[k] = d.unreal.locate_distance(ratio * d.unreal.length());
     }
-    a.ours = spacing_error(path.segments(), ref, ours);
-    a.exact = spacing_error(path.segments(), ref, exact);
-    a.three = spacing_error(path.segments(), ref, three);
-    a.unreal = spacing_error(path.segments(), ref, unreal);
+    a.ours = spacing_error(segments, ref, ours);
+    a.exact = spacing_error(segments, ref, exact);
+    a.three = spacing_error(segments, ref, three);
+    a.unreal = spacing_error(segments, ref, unreal);
     a.length_error_ours = path.length() / ref.total - 1.0;
     a.length_error_three = d.three.length() / ref.total - 1.0;
     a.length_error_unreal = d.unreal.length() / ref.total - 1.0;
@@ -391,9 +392,10 @@ void print_memory() {
   for (const Fixture& f : fixtures()) {
     const double n = static_cast<double>(f.path.segment_count());
     const ArcLengthTable& t = f.path.arc_length_table();
-    // Curve storage: the Bézier control points plus one knot and one knot distance per segment.
-    const double curve = sizeof(BezierSegment) + 2 * sizeof(double);
-    const double table = static_cast<double>(t.memory_bytes()) / n;
+    // The table holds the curves (the Bézier control points, 96 B per segment) and the knot
+    // distances; the path adds one knot per segment.
+    const double curve = sizeof(BezierSegment) + sizeof(double);
+    const double table = static_cast<double>(t.memory_bytes()) / n - sizeof(BezierSegment);
     std::printf("| %s | %.2f | %.0f | %.0f | %.0f | %.1e | %.0f | %.0f | %.1f |\n", f.name.c_str(),
                 static_cast<double>(t.subinterval_count()) / n, table, curve, table + curve, t.max_speed_error(),
                 per_item("build/" + f.name + "/ours"), per_item("build/" + f.name + "/unreal"),
@@ -462,8 +464,7 @@ void print_summary() {
     if (!f.smooth) continue;
     const double n = static_cast<double>(f.path.segment_count());
     const double ns = per_item("build/" + f.name + "/ours");
-    const double bytes =
-        static_cast<double>(f.path.arc_length_table().memory_bytes()) / n + sizeof(BezierSegment) + 2 * sizeof(double);
+    const double bytes = static_cast<double>(f.path.arc_length_table().memory_bytes()) / n + sizeof(double);
     std::printf("- build <= 1 us/segment (%s): %.0f ns -> %s\n", f.name.c_str(), ns, verdict(ns <= 1000.0));
     std::printf("- <= 384 B/segment (%s): %.0f B -> %s\n", f.name.c_str(), bytes, verdict(bytes <= 384.0));
   }
