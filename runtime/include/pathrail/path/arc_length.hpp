@@ -30,8 +30,8 @@ struct ArcLengthOptions {
   /// Cap on sub-intervals per segment (a power of two; default 1024); where it binds, the achieved
   /// error is reported instead of the tolerance.
   int max_subintervals_per_segment = 1024;
-  /// Cap on the whole table: sub-intervals over all segments (each about 76 bytes with its bucket;
-  /// default 2^22 = 4,194,304, about 320 MB). Inclusive; a path that needs more is refused with
+  /// Cap on the whole table: sub-intervals over all segments (each about 70 bytes with its bucket;
+  /// default 2^22 = 4,194,304, about 300 MB). Inclusive; a path that needs more is refused with
   /// kLimitExceeded (build()) rather than degraded, since each segment keeps its own cap above.
   std::size_t max_table_entries = std::size_t{1} << 22;
 };
