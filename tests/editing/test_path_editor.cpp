@@ -4,6 +4,7 @@
 // only the segments its kind's rule reads.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -163,6 +164,43 @@ TEST_CASE("insert at distance keeps a linear, a Bezier and a timed Hermite path'
         CHECK(glm::length(a - b) <= 1e-7 * std::max(1.0, before->length()));
       }
       CHECK(std::fabs(after.length() - before->length()) <= 1e-11 * before->length());
+    }
+  }
+}
+
+TEST_CASE("many inserts and removes in one place grow, split and shrink its chunks, bit for bit a full build") {
+  Random rng(99);
+  for (bool closed : {false, true}) {
+    RawPath raw;
+    raw.name = closed ? "loop" : "line";
+    raw.kind = PathKind::kCatmullRom;
+    raw.closed = closed;
+    for (int i = 0; i < 200; ++i) {
+      const double a = 6.283185307179586 * i / 200.0;
+      raw.points.push_back(glm::dvec3(100.0 * std::cos(a), uniform(rng, -3.0, 3.0), 100.0 * std::sin(a)));
+    }
+    Result<PathEditor> editor = PathEditor::create(raw);
+    REQUIRE(editor);
+    for (int k = 0; k < 160; ++k) {
+      const std::size_t n = editor->raw().points.size();
+      Status s;
+      if (k < 100) {
+        // Into the same chunk again and again: it grows past its split size.
+        const glm::dvec3 a = editor->raw().points[60], b = editor->raw().points[61];
+        s = editor->insert_point(61, 0.5 * (a + b) + glm::dvec3(0.0, uniform(rng, -0.5, 0.5), 0.0));
+      } else {
+        s = editor->remove_point(k % 2 == 0 ? 61 : n - 1 - static_cast<std::size_t>(k % 7));
+      }
+      INFO("closed ", closed, " edit ", k, ": ", s.message());
+      REQUIRE(s);
+      // 100 more segments in one place: split into chunks of at most 32, not one long chunk.
+      if (k == 99) CHECK(editor->path()->arc_length_table().chunk_count() >= 13 + 100 / 32);
+      if (k % 20 == 19 || k == 159) {
+        Result<BakedPath> full = build_path(editor->raw());
+        REQUIRE(full);
+        check_same_path(*editor->path(), *full, rng);
+        check_same_frames(*editor->frames(), RotationMinimizingFrames(*full, kFrameTableUp), *full, rng);
+      }
     }
   }
 }
