@@ -57,7 +57,6 @@ struct Builder {
   double tolerance;
   double length_tolerance;  // absolute, for sub-interval lengths
   int max_depth;
-  std::vector<double>& starts;
   std::vector<double>& lengths;  // per emitted sub-interval
   std::vector<double>& u0s;
   std::vector<Fit>& fits;
@@ -66,19 +65,24 @@ struct Builder {
 
   double length(double ua, double ub) const { return kronrod_adaptive_length(hodograph, ua, ub, length_tolerance); }
 
-  // Largest |speed error| of `fit` over the check points; infinity if it turns back.
-  double error_of(const Fit& fit, double ua, double du, double ds) const {
+  // Largest |speed error| of `fit` over the check points; infinity if it turns back. Stops at the
+  // first check point past `stop_above` (a fit that only has to pass or fail needs no more).
+  double error_of(const Fit& fit, double ua, double du, double ds, double stop_above) const {
     double worst = 0.0;
     for (double sigma : kChecks) {
       const double slope = h_slope(fit, sigma);
       if (!(slope >= 0.0)) return INFINITY;
       worst = std::max(worst, std::fabs(hodograph.speed(ua + du * h_value(fit, sigma)) * slope * du / ds - 1.0));
+      if (worst > stop_above) return worst;
     }
     return worst;
   }
 
-  // The better of the quintic and the monotone cubic on [ua, ub]; sets *error and *order.
-  Fit fit(double ua, double ub, double length, double* error, int* order) const {
+  // The better of the quintic and the monotone cubic on [ua, ub]; sets *error and *order. With
+  // `exact` false the errors of fits that fail half the tolerance are only known to fail (a fit is
+  // chosen the same way: one that passes is exact, and beats one that fails).
+  Fit fit(double ua, double ub, double length, double* error, int* order, bool exact = true) const {
+    const double stop_above = exact ? INFINITY : 0.5 * tolerance;
     const double du = ub - ua;
     double va, dva, vb, dvb;
     hodograph.speed_and_slope(ua, &va, &dva);
@@ -89,12 +93,12 @@ struct Builder {
       const double k0 = -(length * length / du) * dva / (va * va * va);
       const double k1 = -(length * length / du) * dvb / (vb * vb * vb);
       const Fit quintic = quintic_fit(m0, m1, k0, k1);
-      *error = error_of(quintic, ua, du, length);
+      *error = error_of(quintic, ua, du, length, stop_above);
       *order = 6;
       // Good enough: skip the cubic (it is only a fallback where the quintic could turn back).
       if (*error <= 0.5 * tolerance) return quintic;
       const Fit cubic = cubic_fit(m0, m1);
-      const double cubic_error = error_of(cubic, ua, du, length);
+      const double cubic_error = error_of(cubic, ua, du, length, stop_above);
       if (cubic_error < *error) {
         *error = cubic_error;
         *order = 4;
@@ -103,13 +107,12 @@ struct Builder {
       return quintic;
     }
     const Fit cubic = cubic_fit(m0, m1);
-    *error = error_of(cubic, ua, du, length);
+    *error = error_of(cubic, ua, du, length, stop_above);
     *order = 4;
     return cubic;
   }
 
   void emit(double ua, double length, const Fit& f, double error) {
-    starts.push_back(0.0);  // filled in by the table once the segment's start is known
     lengths.push_back(length);
     u0s.push_back(ua);
     fits.push_back(f);
@@ -122,7 +125,8 @@ struct Builder {
   void build(double ua, double ub, double length, int depth) {
     double error;
     int order;
-    const Fit f = fit(ua, ub, length, &error, &order);
+    // Below the depth cap a fit only has to pass or fail; at the cap it is kept, error and all.
+    const Fit f = fit(ua, ub, length, &error, &order, depth >= max_depth);
     if (error <= 0.5 * tolerance || depth >= max_depth) {
       emit(ua, length, f, error);
       return;
@@ -182,9 +186,13 @@ bool measure_segment(const BezierSegment& segment, const ArcLengthOptions& optio
     record->entry_count = 1;
     return true;
   }
-  std::vector<double> starts, lengths, u0s;
-  std::vector<Fit> fits;
-  Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, starts, lengths, u0s, fits};
+  // Scratch for the segment's pieces, kept per thread so that measuring allocates nothing once warm.
+  thread_local std::vector<double> lengths, u0s;
+  thread_local std::vector<Fit> fits;
+  lengths.clear();
+  u0s.clear();
+  fits.clear();
+  Builder b{hodograph, options.tolerance, kLengthTolerance * scale, max_depth, lengths, u0s, fits};
   // The segment's length is integrated on its own, so it does not depend on the tolerance; the
   // sub-intervals' own lengths agree with it to about 1e-13. No curve is shorter than its chord,
   // and a straight one (a linear path's segment: its hodograph's b and c are rounding noise, which
