@@ -34,14 +34,14 @@ pathrail_set_warnings(bench_pathrail)
 pathrail_set_determinism(bench_pathrail)
 
 # Many rails on one path: build cost against one path bake, bytes per rail, a 65,536-rail file.
-add_executable(bench_shared_rails bench_shared_rails.cpp)
+add_executable(bench_shared_rails bench_shared_rails.cpp live_bytes.cpp)
 target_link_libraries(bench_shared_rails PRIVATE pathrail_bench_support pathrail::json benchmark::benchmark)
 pathrail_set_warnings(bench_shared_rails)
 pathrail_set_determinism(bench_shared_rails)
 
 # Live edits: one PathEditor edit (move, insert, remove; with an rmf rail rebuilt on the result)
 # against the full rebake it replaces, on 1,000- and 10,000-point walks; bytes per segment.
-add_executable(bench_edit bench_edit.cpp)
+add_executable(bench_edit bench_edit.cpp live_bytes.cpp)
 target_link_libraries(bench_edit PRIVATE pathrail_bench_support pathrail::tools benchmark::benchmark)
 pathrail_set_warnings(bench_edit)
 pathrail_set_determinism(bench_edit)

@@ -30,14 +30,12 @@
 #include <malloc.h>
 #include <time.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
-#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,32 +43,13 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_flags.hpp"
+#include "live_bytes.hpp"
 #include "fixtures/point_sets.hpp"
 #include "fixtures/random.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "pathrail/rail/frames.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/tools/path_editor.hpp"
-
-namespace {
-
-std::atomic<long long> g_live_bytes{0};
-
-}  // namespace
-
-// Every allocation of the program, counted while live (for the bytes an edit adds).
-void* operator new(std::size_t size) {
-  void* p = std::malloc(size ? size : 1);
-  if (!p) throw std::bad_alloc();
-  g_live_bytes += static_cast<long long>(malloc_usable_size(p));
-  return p;
-}
-void operator delete(void* p) noexcept {
-  if (!p) return;
-  g_live_bytes -= static_cast<long long>(malloc_usable_size(p));
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace {
 
@@ -336,12 +315,12 @@ void print_edit_sharing(int n, int pos) {
   const std::shared_ptr<const BakedPath> old_path = editor.path();
   const std::shared_ptr<const RotationMinimizingFrames> old_frames = editor.frames();
   const glm::dvec3 a = f.raw.points[i];
-  const long long before = g_live_bytes;
+  const long long before = pathrail_bench::live_bytes();
   if (!editor.move_point(i, moved(a))) {
     std::printf("  the move failed\n");
     return;
   }
-  const long long added = g_live_bytes - before;
+  const long long added = pathrail_bench::live_bytes() - before;
   const ArcLengthTable& t_new = editor.path()->arc_length_table();
   const ArcLengthTable& t_old = old_path->arc_length_table();
   std::size_t shared_table = 0, shared_frames = 0;

@@ -4,44 +4,22 @@
 // Memory is counted by this program's own operator new (bytes live, from malloc_usable_size), so
 // "bytes per rail" is what a rail adds on the heap plus sizeof(BakedRail), the path and its frame
 // table being counted once, apart. The whole-process figure (peak resident set) is getrusage's.
-#include <malloc.h>
 #include <sys/resource.h>
 
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "bench_flags.hpp"
+#include "live_bytes.hpp"
 #include "fixtures/random.hpp"
 #include "pathrail/json.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "pathrail/rail/rail_builder.hpp"
-
-namespace {
-
-std::atomic<long long> g_live_bytes{0};
-
-}  // namespace
-
-// Every allocation of the program, counted while live.
-void* operator new(std::size_t size) {
-  void* p = std::malloc(size ? size : 1);
-  if (!p) throw std::bad_alloc();
-  g_live_bytes += static_cast<long long>(malloc_usable_size(p));
-  return p;
-}
-void operator delete(void* p) noexcept {
-  if (!p) return;
-  g_live_bytes -= static_cast<long long>(malloc_usable_size(p));
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace {
 
@@ -145,12 +123,12 @@ double bytes_per_rail(const std::vector<RawPath>& paths, RawRail (*make)(int)) {
   constexpr int kCount = 4096;
   std::vector<RawRail> one{make(0)}, many;
   for (int i = 0; i < kCount; ++i) many.push_back(make(i));
-  const long long before_one = g_live_bytes;
+  const long long before_one = pathrail_bench::live_bytes();
   Result<RailSet> base = build_rail_set(paths, one);
-  const long long shared = g_live_bytes - before_one;
-  const long long before = g_live_bytes;
+  const long long shared = pathrail_bench::live_bytes() - before_one;
+  const long long before = pathrail_bench::live_bytes();
   Result<RailSet> set = build_rail_set(paths, many);
-  const long long total = g_live_bytes - before;
+  const long long total = pathrail_bench::live_bytes() - before;
   if (!base.ok() || !set.ok()) return -1.0;
   return static_cast<double>(total - shared) / (kCount - 1);
 }
@@ -176,13 +154,13 @@ RawRail rmf_with_roll(int i) {
 void print_bytes_per_rail() {
   const std::vector<RawPath> paths{the_path()};
   const std::vector<RawRail> one = rails_on_path(4);  // the four orientation kinds: path + table
-  const long long before_one = g_live_bytes;
+  const long long before_one = pathrail_bench::live_bytes();
   Result<RailSet> base = build_rail_set(paths, one);
-  const long long shared_bytes = g_live_bytes - before_one;
+  const long long shared_bytes = pathrail_bench::live_bytes() - before_one;
   const std::vector<RawRail> many = rails_on_path(kFileRails);
-  const long long before = g_live_bytes;
+  const long long before = pathrail_bench::live_bytes();
   Result<RailSet> set = build_rail_set(paths, many);
-  const long long total = g_live_bytes - before;
+  const long long total = pathrail_bench::live_bytes() - before;
   if (!base.ok() || !set.ok()) {
     std::printf("bytes per rail: the build failed\n");
     return;

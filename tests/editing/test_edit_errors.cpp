@@ -94,3 +94,22 @@ TEST_CASE("a 2D path keeps z = 0") {
   REQUIRE(e);
   check_refused(*e, e->move_point(2, {1, 1, 1}), ErrorCode::kOutOfRange, "edit: move point 2");
 }
+
+TEST_CASE("rebuild_path and ArcLengthTable::replaced refuse a change that does not fit the path") {
+  const RawPath raw = line_path(PathKind::kLinear, 12);
+  Result<BakedPath> path = build_path(raw);
+  REQUIRE(path);
+  // The raw path has 11 segments: replacing 2 by 3 would make 12.
+  const Result<BakedPath> mismatched = rebuild_path(*path, raw, SegmentChange{4, 2, 3});
+  CHECK_FALSE(mismatched);
+  CHECK(mismatched.status().code() == ErrorCode::kOutOfRange);
+  CHECK_FALSE(rebuild_path(*path, raw, SegmentChange{10, 3, 3}));  // past the end
+  const Result<ArcLengthTable> past =
+      ArcLengthTable::replaced(path->arc_length_table(), 12, 0, {}, ArcLengthOptions{});
+  CHECK_FALSE(past);
+  CHECK(past.status().code() == ErrorCode::kOutOfRange);
+  // A change that fits re-bakes those segments only and gives the full build's length.
+  const Result<BakedPath> same = rebuild_path(*path, raw, SegmentChange{4, 2, 2});
+  REQUIRE(same);
+  CHECK(same->length() == path->length());
+}

@@ -122,6 +122,15 @@ Status check_distinct(const RawPath& raw, const char* what, std::size_t i, std::
   return Status();
 }
 
+// Point i of `raw` must differ from the points before and after it (where there are such).
+Status check_distinct_neighbours(const RawPath& raw, const char* what, std::size_t i) {
+  const std::size_t n = raw.points.size();
+  Status s;
+  if (i > 0 || raw.closed) s = check_distinct(raw, what, i, i + n - 1, i);
+  if (s && (i + 1 < n || raw.closed)) s = check_distinct(raw, what, i, i, i + 1);
+  return s;
+}
+
 }  // namespace
 
 namespace {
@@ -141,10 +150,7 @@ Status PathEditor::move_point(std::size_t i, const glm::dvec3& p) {
   const glm::dvec3 old = raw_.points[i];
   const Undo undo = [i, old](RawPath& raw) { raw.points[i] = old; };
   raw_.points[i] = p;
-  Status distinct;
-  if (i > 0 || raw_.closed) distinct = check_distinct(raw_, what, i, i + n - 1, i);
-  if (distinct && (i + 1 < n || raw_.closed)) distinct = check_distinct(raw_, what, i, i, i + 1);
-  if (!distinct) {
+  if (Status distinct = check_distinct_neighbours(raw_, what, i); !distinct) {
     undo(raw_);
     return distinct;
   }
@@ -357,11 +363,7 @@ Status PathEditor::insert_point(std::size_t i, const glm::dvec3& p, double time,
     erase(raw.in_tangents);
     erase(raw.out_tangents);
   };
-  const std::size_t count = raw_.points.size();
-  Status distinct;
-  if (i > 0 || raw_.closed) distinct = check_distinct(raw_, what, i, i + count - 1, i);
-  if (distinct && (i + 1 < count || raw_.closed)) distinct = check_distinct(raw_, what, i, i, i + 1);
-  if (!distinct) {
+  if (Status distinct = check_distinct_neighbours(raw_, what, i); !distinct) {
     undo(raw_);
     return distinct;
   }

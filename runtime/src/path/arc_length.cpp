@@ -61,7 +61,6 @@ struct Builder {
   std::vector<double>& u0s;
   std::vector<Fit>& fits;
   double max_error = 0.0;
-  double emitted_length = 0.0;  // sum of the emitted sub-intervals: the segment's length
 
   double length(double ua, double ub) const { return kronrod_adaptive_length(hodograph, ua, ub, length_tolerance); }
 
@@ -117,7 +116,6 @@ struct Builder {
     u0s.push_back(ua);
     fits.push_back(f);
     max_error = std::max(max_error, error);
-    emitted_length += length;
   }
 
   // Bisects until the fit meets half the tolerance at the check points (room for the error between
@@ -300,7 +298,6 @@ ArcLengthTable::ArcLengthTable(const std::vector<BezierSegment>& segments, const
   } else {
     *this = ArcLengthTable();
     limit_exceeded_ = true;
-    non_finite_ = built.status().code() == ErrorCode::kOutOfRange;
   }
 }
 

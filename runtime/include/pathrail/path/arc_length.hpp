@@ -177,7 +177,6 @@ class ArcLengthTable {
   double max_speed_error_ = 0.0;
   std::size_t subinterval_count_ = 0;
   bool limit_exceeded_ = false;
-  bool non_finite_ = false;  // a segment's speed overflows (then limit_exceeded_ too: the table is empty)
 };
 
 }  // namespace pathrail
