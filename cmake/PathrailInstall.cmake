@@ -27,9 +27,11 @@ set(_pathrail_targets_gltf pathrail_gltf)
 set(_pathrail_package_glm glm)
 set(_pathrail_package_nlohmann_json nlohmann_json)
 set(_pathrail_package_TinyGLTF TinyGLTF)
+set(_pathrail_package_Threads Threads)
 set(_pathrail_find_args_glm CONFIG)
 set(_pathrail_find_args_nlohmann_json CONFIG)
 set(_pathrail_find_args_TinyGLTF CONFIG)
+set(_pathrail_find_args_Threads "")
 
 set(_pathrail_components)  # the components this build installs
 foreach(_comp IN LISTS _pathrail_all_components)

@@ -2,10 +2,11 @@
 # way (docs/architecture.md): core <- path <- motion <- rail. Authoring and analysis code is in
 # pathrail::tools (tools/), never here.
 add_library(pathrail_runtime
-  # core: status, assert, transform
+  # core: status, assert, transform, worker pool
   src/core/assert.cpp
   src/core/status.cpp
   src/core/transform.cpp
+  src/core/worker_pool.cpp
   # path: kinds, raw path, builder, baked path, arc length, Bézier
   src/path/path_kind.cpp
   src/path/raw_path.cpp
@@ -35,6 +36,7 @@ add_library(pathrail_runtime
   src/rail/markers.cpp
   src/rail/key_anchors.cpp
   src/rail/rail_batch.cpp
+  src/rail/rail_jobs.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)
 set_target_properties(pathrail_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME pathrail_runtime)
@@ -43,7 +45,8 @@ target_include_directories(pathrail_runtime PRIVATE src)
 target_include_directories(pathrail_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pathrail_runtime PUBLIC glm::glm)
+find_package(Threads REQUIRED)  # WorkerPool
+target_link_libraries(pathrail_runtime PUBLIC glm::glm Threads::Threads)
 pathrail_set_warnings(pathrail_runtime)
 pathrail_set_determinism(pathrail_runtime)
 if(PATHRAIL_NO_EXCEPTIONS)

@@ -30,7 +30,7 @@ Table sample_table(const RailSet& set, std::size_t index, double fps, double sta
   RailCursor cursor;
   for (long long k = 0; k < frames; ++k) {
     const double time = start + static_cast<double>(k) / fps;
-    const RailSample s = set.sample(index, time, &cursor);
+    const RailSample s = set.sample(index, time, &cursor, velocity ? SampleFields::kVelocities : SampleFields::kTransform);
     const Transform& x = s.transform;
     std::vector<double> row = {static_cast<double>(k), time, s.distance, x.position.x, x.position.y, x.position.z,
                                x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w, x.scale.x, x.scale.y, x.scale.z};

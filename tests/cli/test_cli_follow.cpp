@@ -81,7 +81,7 @@ TEST_SUITE("cli follow timing") {
       if (k > 0) dolly.update(runner.position_at(t), 1.0 / rate);
       const nlohmann::json& row = rows[k];
       CHECK(row[1].get<double>() == t);
-      const RailSample s = set.sample(static_cast<std::size_t>(camera_index), t);
+      const RailSample s = set.sample(static_cast<std::size_t>(camera_index), t, nullptr, SampleFields::kVelocities);
       // The CLI prints the runtime's numbers (shortest round trip, so they parse back exactly).
       CHECK(row[2].get<double>() == s.distance);
       CHECK(row[3].get<double>() == s.transform.position.x);

@@ -56,7 +56,7 @@ TEST_CASE("sampled frames stay within 1e-12 of the layout before live edits") {
       const int index = set->find(rail);
       REQUIRE(index >= 0);
       for (const std::vector<double>& row : rows) {
-        const RailSample s = set->sample(static_cast<std::size_t>(index), row[1]);
+        const RailSample s = set->sample(static_cast<std::size_t>(index), row[1], nullptr, SampleFields::kVelocities);
         const glm::dvec3 p = s.transform.position;
         const double dp = std::max({std::fabs(p.x - row[3]), std::fabs(p.y - row[4]), std::fabs(p.z - row[5])});
         const glm::dquat& q = s.transform.rotation;

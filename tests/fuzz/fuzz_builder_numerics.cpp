@@ -131,7 +131,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::note("rail built");
   for (double q : params) {
     const double t = std::isfinite(q) ? r.start_time() + (n > 0 ? q / nn : 0.0) * r.duration() : q;
-    const pathrail::RailSample s = r.sample(t);
+    const pathrail::RailSample s = r.sample(t, pathrail::SampleFields::kVelocities);
     FUZZ_CHECK(fuzz::finite(s.transform.position) && fuzz::finite(s.transform.scale));
     FUZZ_CHECK(fuzz::unit(s.transform.rotation));
     FUZZ_CHECK(fuzz::finite(s.velocity) && fuzz::finite(s.angular_velocity));

@@ -102,7 +102,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(translation != nullptr && rotation != nullptr);
   FUZZ_CHECK((doc->nodes[0].camera >= 0) == baked.has_camera());
   if (baked.has_camera())
-    FUZZ_CHECK(std::fabs(doc->cameras[0].yfov - baked.sample(start).yfov) <= 1e-6 * baked.sample(start).yfov);
+    FUZZ_CHECK(std::fabs(doc->cameras[0].yfov - baked.sample(start, pathrail::SampleFields::kVelocities).yfov) <= 1e-6 * baked.sample(start, pathrail::SampleFields::kVelocities).yfov);
 
   // Sizes for the tolerances: positions and velocities over the keys.
   const bool clamp = baked.wrap() == pathrail::WrapMode::kClamp;
@@ -126,7 +126,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!keys_timing) size_v = 0.0;
   std::vector<double> times;
   for (double t : translation->times) times.push_back(t);
-  for (double t : times) size_v = std::max(size_v, glm::length(baked.sample(t).velocity));
+  for (double t : times) size_v = std::max(size_v, glm::length(baked.sample(t, pathrail::SampleFields::kVelocities).velocity));
 
   double value[4];
   const auto translation_error = [&](double t) {
@@ -134,7 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const glm::dvec3 imported(value[0], value[1], value[2]);
     double best = INFINITY;
     for (double at : {t, t - time_slack(t), t + time_slack(t)})
-      best = std::min(best, glm::length(baked.sample(at).transform.position - imported));
+      best = std::min(best, glm::length(baked.sample(at, pathrail::SampleFields::kVelocities).transform.position - imported));
     return best;
   };
   const double position_tolerance = 1e-6 * size_p + size_v * time_slack(end) * 2.0;
@@ -151,7 +151,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!comparable(t)) continue;
     sample_gltf_sampler(*rotation, true, t, value);
     const glm::dquat imported(value[3], value[0], value[1], value[2]);
-    FUZZ_CHECK(angle_between(baked.sample(t).transform.rotation, imported) <= 1e-6);
+    FUZZ_CHECK(angle_between(baked.sample(t, pathrail::SampleFields::kVelocities).transform.rotation, imported) <= 1e-6);
   }
   return 0;
 }

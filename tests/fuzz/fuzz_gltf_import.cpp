@@ -117,7 +117,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const double rail_times[] = {r.start_time(), r.start_time() + r.duration(), r.start_time() + 0.41 * r.duration(),
                                    -1.0, std::numeric_limits<double>::quiet_NaN()};
       for (double t : rail_times) {
-        const pathrail::RailSample s = r.sample(t);
+        const pathrail::RailSample s = r.sample(t, pathrail::SampleFields::kVelocities);
         FUZZ_CHECK(fuzz::finite(s.transform.position) && fuzz::unit(s.transform.rotation));
         FUZZ_CHECK(fuzz::finite(s.velocity) && std::isfinite(s.yfov));
       }

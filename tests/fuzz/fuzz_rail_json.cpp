@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double times[] = {0.0, -0.0, rail.start_time(), rail.start_time() + rail.duration(),
                             std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY, extra};
     for (double t : times) {
-      const pathrail::RailSample s = set->sample(i, t);
+      const pathrail::RailSample s = set->sample(i, t, nullptr, pathrail::SampleFields::kVelocities);
       check(finite(s.transform.position) && std::isfinite(s.distance));
       const glm::dquat& q = s.transform.rotation;
       check(std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1.0) < 1e-9);

@@ -147,7 +147,7 @@ TEST_CASE("glTF export then import with Z-up and a unit scale reproduces the rai
       const double end = rail.start_time() + rail.duration();
       for (int k = 0; k <= 50; ++k) {
         const double t = end * k / 50.0;  // glTF times are rail times
-        const RailSample want = set.sample(r, rail.wrap() != WrapMode::kClamp && t >= end ? std::nextafter(end, 0.0) : t);
+        const RailSample want = set.sample(r, rail.wrap() != WrapMode::kClamp && t >= end ? std::nextafter(end, 0.0) : t, nullptr, SampleFields::kVelocities);
         const GltfAnimationPose pose = sample_gltf_animation(doc.value(), 0, t);
         const GltfAnimationPose file = sample_gltf_animation(raw.value(), 0, t);
         const GltfNodePose* np = nullptr;
@@ -170,7 +170,7 @@ TEST_CASE("glTF export then import with Z-up and a unit scale reproduces the rai
       if (rail.has_camera()) {
         const GltfCamera& cam = doc->cameras[static_cast<std::size_t>(doc->nodes[r].camera)];
         const GltfCamera& raw_cam = raw->cameras[static_cast<std::size_t>(raw->nodes[r].camera)];
-        const RailSample s0 = set.sample(r, rail.start_time());
+        const RailSample s0 = set.sample(r, rail.start_time(), nullptr, SampleFields::kVelocities);
         CHECK(cam.znear == doctest::Approx(s0.znear).epsilon(1e-6));
         CHECK(cam.zfar == doctest::Approx(s0.zfar).epsilon(1e-6));
         CHECK(raw_cam.znear == doctest::Approx(s0.znear / unit_scale).epsilon(1e-6));

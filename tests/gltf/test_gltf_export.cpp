@@ -77,7 +77,7 @@ RoundTrip round_trip(const RailSet& set, bool binary) {
     REQUIRE(rotation != nullptr);
     const double end = rail.start_time() + rail.duration();
     const auto rail_sample = [&](double t) {
-      return set.sample(r, rail.wrap() != WrapMode::kClamp && t >= end ? std::nextafter(end, 0.0) : t);
+      return set.sample(r, rail.wrap() != WrapMode::kClamp && t >= end ? std::nextafter(end, 0.0) : t, nullptr, SampleFields::kVelocities);
     };
     const auto check_at = [&](double t, bool on_key, const GltfSampler& which) {
       const GltfAnimationPose pose = sample_gltf_animation(doc.value(), 0, t);
@@ -206,7 +206,7 @@ TEST_CASE("a step path exports as STEP keys") {
   CHECK(s.interpolation == GltfInterpolation::kStep);
   for (double t : {0.0, 0.5, 1.0, 1.7, 2.0, 3.0}) {
     const GltfAnimationPose pose = sample_gltf_animation(doc.value(), 0, t);
-    CHECK_VEC3_NEAR(pose.nodes[0].transform.position, set.sample(0, t).transform.position, 1e-6);
+    CHECK_VEC3_NEAR(pose.nodes[0].transform.position, set.sample(0, t, nullptr, SampleFields::kVelocities).transform.position, 1e-6);
   }
 }
 

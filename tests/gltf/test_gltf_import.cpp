@@ -190,7 +190,7 @@ TEST_CASE("an animated node converts to a rail of the matching kind") {
     for (double t : oracle::probe_times(s.times)) {
       double want[3];
       sample_gltf_sampler(s, false, t, want);
-      const RailSample got = baked->sample(t);
+      const RailSample got = baked->sample(t, SampleFields::kVelocities);
       INFO("animation ", c.animation, " t=", t);
       CHECK_VEC3_NEAR(got.transform.position, glm::dvec3(want[0], want[1], want[2]), 1e-9);
     }
@@ -205,7 +205,7 @@ TEST_CASE("an animated node converts to a rail of the matching kind") {
   for (double t : oracle::probe_times(s.times)) {
     double q[4];
     sample_gltf_sampler(s, true, t, q);
-    CHECK_QUAT_NEAR(baked->sample(t).transform.rotation, glm::normalize(glm::dquat(q[3], q[0], q[1], q[2])), 1e-6);
+    CHECK_QUAT_NEAR(baked->sample(t, SampleFields::kVelocities).transform.rotation, glm::normalize(glm::dquat(q[3], q[0], q[1], q[2])), 1e-6);
   }
   CHECK_FALSE(gltf_node_to_rail(doc, 0, 8).ok());  // node 8 is not animated by animation 0
 }

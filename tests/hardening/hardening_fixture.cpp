@@ -193,7 +193,7 @@ double frame_fps(const BakedRail& rail) {
 std::vector<RailSample> reference_frames(const RailSet& set, std::size_t mode) {
   std::vector<RailSample> out(kFramesPerRail);
   const BakedRail& rail = set.rails()[mode];
-  for (std::size_t k = 0; k < kFramesPerRail; ++k) out[k] = set.sample(mode, frame_time(rail, k));
+  for (std::size_t k = 0; k < kFramesPerRail; ++k) out[k] = set.sample(mode, frame_time(rail, k), nullptr, SampleFields::kVelocities);
   return out;
 }
 

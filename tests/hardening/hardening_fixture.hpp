@@ -55,7 +55,7 @@ inline double frame_time(const pathrail::BakedRail& rail, std::size_t k) {
 /// FNV-1a 64 over raw bytes (every bit of every double; tests/fixtures).
 using pathrail_fixtures::fnv1a;
 
-/// The reference frames of rail `mode` of a set: set.sample(mode, frame_time(k)), no cursor.
+/// The reference frames of rail `mode` of a set: set.sample(mode, frame_time(k), nullptr, SampleFields::kVelocities), no cursor.
 std::vector<pathrail::RailSample> reference_frames(const pathrail::RailSet& set, std::size_t mode);
 std::uint64_t hash_frames(const std::vector<pathrail::RailSample>& frames);
 

@@ -60,9 +60,9 @@ std::vector<RailSample> sample_every_mode(const RawPath& raw, const BakedPath& b
     RailCursor cursor;
     for (double t : times) {
       CAPTURE(t);
-      const RailSample s = rail->sample(t);
+      const RailSample s = rail->sample(t, SampleFields::kVelocities);
       check_sample(s);
-      check_sample(rail->sample(t, &cursor));
+      check_sample(rail->sample(t, &cursor, nullptr, SampleFields::kVelocities));
       HARDENING_CHECK(finite3(rail->position_at(t)));
       out.push_back(s);
     }
@@ -248,7 +248,7 @@ TEST_SUITE("Degenerate") {
           }();
           for (int k = 0; k <= 40; ++k) {
             const double t = rail.duration() * k / 40.0;
-            const RailSample s = rail.sample(t);
+            const RailSample s = rail.sample(t, SampleFields::kVelocities);
             check_sample(s);
             // Forward (-Z local) along the direction of travel, +dir (the points go that way).
             const glm::dvec3 forward = s.transform.rotation * glm::dvec3(0, 0, -1);
@@ -292,8 +292,8 @@ TEST_SUITE("Degenerate") {
         RailCursor cursor;
         for (double t : special_values(rail.start_time(), rail.start_time() + rail.duration())) {
           CAPTURE(t);
-          check_sample(g.set.sample(r, t));
-          check_sample(g.set.sample(r, t, &cursor));
+          check_sample(g.set.sample(r, t, nullptr, SampleFields::kVelocities));
+          check_sample(g.set.sample(r, t, &cursor, SampleFields::kVelocities));
         }
       }
     }

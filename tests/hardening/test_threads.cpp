@@ -50,7 +50,7 @@ TEST_SUITE("Determinism") {
     for (std::size_t s = 0; s < sets.size(); ++s) {
       const RailSet& set = sets[s].set;
       for (std::size_t k = 0; k < kCommonTimes; ++k)
-        for (std::size_t r = 0; r < set.rails().size(); ++r) all_reference[s].push_back(set.sample(r, common_time(k)));
+        for (std::size_t r = 0; r < set.rails().size(); ++r) all_reference[s].push_back(set.sample(r, common_time(k), nullptr, SampleFields::kVelocities));
     }
 
     for (int threads : {1, 2, 3, 8}) {
@@ -62,7 +62,7 @@ TEST_SUITE("Determinism") {
           const RailSet& set = sets[items[i].set].set;
           const BakedRail& rail = set.rails()[items[i].mode];
           RailCursor cursor;
-          sample_frames(set, items[i].mode, frame_start(rail), frame_fps(rail), by_rail[i].data(), kFramesPerRail, &cursor);
+          sample_frames(set, items[i].mode, frame_start(rail), frame_fps(rail), by_rail[i].data(), kFramesPerRail, &cursor, SampleFields::kVelocities);
         }
       });
       // 2. By frame range: thread j samples frames [j F / n, (j + 1) F / n) of every rail, with its
@@ -75,7 +75,7 @@ TEST_SUITE("Determinism") {
           const RailSet& set = sets[items[i].set].set;
           const BakedRail& rail = set.rails()[items[i].mode];
           RailCursor cursor;
-          for (std::size_t k = begin; k < end; ++k) by_frames[i][k] = set.sample(items[i].mode, frame_time(rail, k), &cursor);
+          for (std::size_t k = begin; k < end; ++k) by_frames[i][k] = set.sample(items[i].mode, frame_time(rail, k), &cursor, SampleFields::kVelocities);
         }
       });
       // 3. By time: thread j calls sample_all at times j, j + n, ... of every set.
@@ -85,7 +85,7 @@ TEST_SUITE("Determinism") {
         for (std::size_t s = 0; s < sets.size(); ++s) {
           const std::size_t rails = sets[s].set.rails().size();
           for (std::size_t k = static_cast<std::size_t>(j); k < kCommonTimes; k += static_cast<std::size_t>(n))
-            sets[s].set.sample_all(common_time(k), &by_time[s][k * rails], rails);
+            sets[s].set.sample_all(common_time(k), &by_time[s][k * rails], rails, SampleFields::kVelocities);
         }
       });
 

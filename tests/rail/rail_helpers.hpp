@@ -234,7 +234,7 @@ inline glm::dvec3 world_up(const RailSample& s, ForwardAxis a) { return rotate(s
 
 /// Unit tangent by a central difference of sampled positions (speed-1 rails: time == distance).
 inline glm::dvec3 fd_tangent(const BakedRail& rail, double t, double h = 1e-5) {
-  return unit3(rail.sample(t + h).transform.position - rail.sample(t - h).transform.position);
+  return unit3(rail.sample(t + h, SampleFields::kVelocities).transform.position - rail.sample(t - h, SampleFields::kVelocities).transform.position);
 }
 
 /// |R^T R - I| for the rotation of q, and |q| - 1.

@@ -85,18 +85,18 @@ TEST_SUITE("RailChannels") {
     for (double d : {0.0, 0.5, 1.0, 2.0, 3.1, 4.9, 5.0, 6.5, 8.0, 9.0, 9.5, 10.0}) {
       CAPTURE(d);
       const double roll = expected_keyed(r.roll, d);
-      const RailSample s = rail.sample(d);
+      const RailSample s = rail.sample(d, SampleFields::kVelocities);
       // Right-handed about the forward direction (0, 0, -1): up (0, 1, 0) goes to (sin r, cos r, 0).
       CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), glm::dvec3(std::sin(roll), std::cos(roll), 0.0), 1e-12);
       CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), glm::dvec3(0, 0, -1), 1e-14);
     }
     // Keys are hit exactly, and the slope is continuous at the interior keys.
     for (const auto& k : r.roll) {
-      const glm::dvec3 up = world_up(rail.sample(k.first), ForwardAxis::kNegZ);
+      const glm::dvec3 up = world_up(rail.sample(k.first, SampleFields::kVelocities), ForwardAxis::kNegZ);
       CHECK(std::fabs(std::atan2(up.x, up.y) - k.second) <= 1e-14);
     }
     auto roll_at = [&](double d) {
-      const glm::dvec3 up = world_up(rail.sample(d), ForwardAxis::kNegZ);
+      const glm::dvec3 up = world_up(rail.sample(d, SampleFields::kVelocities), ForwardAxis::kNegZ);
       return std::atan2(up.x, up.y);
     };
     for (double x : {2.0, 5.0}) {
@@ -124,7 +124,7 @@ TEST_SUITE("RailChannels") {
       for (double d : {0.0, 0.3 * L, L / 3, 0.5 * L, 0.8 * L, 0.95 * L, L - 1e-9, L}) {
         CAPTURE(d);
         const double roll = expected_keyed(r.roll, d, L);
-        const RailSample a = plain.sample(d), b = rolled.sample(d);
+        const RailSample a = plain.sample(d, SampleFields::kVelocities), b = rolled.sample(d, SampleFields::kVelocities);
         const glm::dvec3 f = world_forward(a, axis);
         CHECK_VEC3_NEAR(world_forward(b, axis), f, 1e-12);
         CHECK_VEC3_NEAR(world_up(b, axis), rodrigues(world_up(a, axis), f, roll), 1e-9);
@@ -143,7 +143,7 @@ TEST_SUITE("RailChannels") {
     CHECK(rail.has_camera());
     for (double d : {0.0, 0.7, 1.0, 2.5, 4.0, 5.5, 6.0, 7.0, 8.0, 9.9, 10.0}) {
       CAPTURE(d);
-      const RailSample s = rail.sample(d);
+      const RailSample s = rail.sample(d, SampleFields::kVelocities);
       for (int c = 0; c < 3; ++c) {
         std::vector<std::pair<double, double>> component;
         for (const auto& k : r.scale) component.push_back({k.first, k.second[c]});
@@ -156,7 +156,7 @@ TEST_SUITE("RailChannels") {
     // Defaults: scale 1, yfov 0.8, znear 0.1, zfar 1000.
     RawRail plain = speed_rail();
     plain.has_camera = true;
-    const RailSample s = make_rail(plain, z_line()).sample(3.0);
+    const RailSample s = make_rail(plain, z_line()).sample(3.0, SampleFields::kVelocities);
     CHECK(s.transform.scale == glm::dvec3(1.0));
     CHECK(s.yfov == 0.8);
     CHECK(s.znear == 0.1);
@@ -193,7 +193,7 @@ TEST_SUITE("RailChannels") {
         CHECK(loop.wrap_time(t) == doctest::Approx(row.loop).epsilon(1e-15));
         CHECK(ping.wrap_time(t, &direction) == doctest::Approx(row.ping).epsilon(1e-15));
         CHECK(direction == row.ping_direction);
-        const RailSample c = clamp.sample(t), l = loop.sample(t), p = ping.sample(t);
+        const RailSample c = clamp.sample(t, SampleFields::kVelocities), l = loop.sample(t, SampleFields::kVelocities), p = ping.sample(t, SampleFields::kVelocities);
         CHECK(std::fabs(c.distance - 2.5 * row.clamp) <= 1e-12);
         CHECK(std::fabs(l.distance - 2.5 * row.loop) <= 1e-12);
         CHECK(std::fabs(p.distance - 2.5 * row.ping) <= 1e-12);
@@ -232,8 +232,8 @@ TEST_SUITE("RailChannels") {
       REQUIRE(parse_ease_name("smoothstep", &smooth));
       const BakedRail smoothstep = rail_with(smooth);
       for (double x : xs) {
-        CHECK(std::fabs(linear.sample(x * T).distance - L * x) <= 1e-12);
-        CHECK(std::fabs(smoothstep.sample(x * T).distance - L * (3 * x * x - 2 * x * x * x)) <= 1e-12);
+        CHECK(std::fabs(linear.sample(x * T, SampleFields::kVelocities).distance - L * x) <= 1e-12);
+        CHECK(std::fabs(smoothstep.sample(x * T, SampleFields::kVelocities).distance - L * (3 * x * x - 2 * x * x * x)) <= 1e-12);
       }
     }
     for (const Case& c : named) {
@@ -247,7 +247,7 @@ TEST_SUITE("RailChannels") {
       const BakedRail rail = rail_with(ease);
       for (double x : xs) {
         CAPTURE(x);
-        CHECK(std::fabs(rail.sample(x * T).distance - L * css_bezier_bisection(c.b[0], c.b[1], c.b[2], c.b[3], x)) <= 1e-12);
+        CHECK(std::fabs(rail.sample(x * T, SampleFields::kVelocities).distance - L * css_bezier_bisection(c.b[0], c.b[1], c.b[2], c.b[3], x)) <= 1e-12);
       }
       // Velocity vs a finite difference of distance, including the one-sided ends.
       for (double x : {0.0, 0.3, 0.7, 1.0}) {
@@ -258,7 +258,7 @@ TEST_SUITE("RailChannels") {
         const double expected = L * (css_bezier_bisection(c.b[0], c.b[1], c.b[2], c.b[3], b) -
                                      css_bezier_bisection(c.b[0], c.b[1], c.b[2], c.b[3], a)) /
                                 ((b - a) * T);
-        CHECK(std::fabs(-rail.sample(x * T).velocity.z - expected) <= 1e-4 * (1.0 + expected));
+        CHECK(std::fabs(-rail.sample(x * T, SampleFields::kVelocities).velocity.z - expected) <= 1e-4 * (1.0 + expected));
       }
     }
     // A custom cubic-bezier.
@@ -267,7 +267,7 @@ TEST_SUITE("RailChannels") {
     custom.bezier = {0.3, 0.9, 0.2, 0.4};
     custom.name.clear();
     const BakedRail rail = rail_with(custom);
-    for (double x : xs) CHECK(std::fabs(rail.sample(x * T).distance - L * css_bezier_bisection(0.3, 0.9, 0.2, 0.4, x)) <= 1e-12);
+    for (double x : xs) CHECK(std::fabs(rail.sample(x * T, SampleFields::kVelocities).distance - L * css_bezier_bisection(0.3, 0.9, 0.2, 0.4, x)) <= 1e-12);
   }
 
   TEST_CASE("distance-keys timing: monotone, through its keys, never past its neighbours") {
@@ -277,14 +277,14 @@ TEST_SUITE("RailChannels") {
     const BakedRail rail = make_rail(r, z_line());
     CHECK(rail.duration() == 4.0);
     CHECK(rail.start_time() == 0.5);
-    for (const auto& k : r.timing.distance_keys) CHECK(rail.sample(k.first).distance == k.second);
-    CHECK(rail.sample(0.0).distance == 0.0);
-    CHECK(rail.sample(9.0).distance == 10.0);
+    for (const auto& k : r.timing.distance_keys) CHECK(rail.sample(k.first, SampleFields::kVelocities).distance == k.second);
+    CHECK(rail.sample(0.0, SampleFields::kVelocities).distance == 0.0);
+    CHECK(rail.sample(9.0, SampleFields::kVelocities).distance == 10.0);
     double previous = 0.0;
     const auto& keys = r.timing.distance_keys;
     for (int k = 0; k <= 4000; ++k) {
       const double t = 0.5 + 4.0 * k / 4000;
-      const RailSample s = rail.sample(t);
+      const RailSample s = rail.sample(t, SampleFields::kVelocities);
       CHECK(s.distance >= previous);
       previous = s.distance;
       for (std::size_t i = 0; i + 1 < keys.size(); ++i)
@@ -297,7 +297,7 @@ TEST_SUITE("RailChannels") {
       // Velocity vs a finite difference of the distance.
       if (k > 0 && k < 4000) {
         const double h = 1e-6;
-        const double fd = (rail.sample(t + h).distance - rail.sample(t - h).distance) / (2 * h);
+        const double fd = (rail.sample(t + h, SampleFields::kVelocities).distance - rail.sample(t - h, SampleFields::kVelocities).distance) / (2 * h);
         CHECK(std::fabs(-s.velocity.z - fd) <= 1e-4 * (1.0 + fd));
       }
     }
@@ -318,15 +318,15 @@ TEST_SUITE("RailChannels") {
       const BakedRail rail = make_rail(r, raw);
       CHECK(rail.duration() == 4.0);
       for (std::size_t i = 0; i < raw.points.size(); ++i) {
-        const RailSample s = rail.sample(raw.times[i] + start);
+        const RailSample s = rail.sample(raw.times[i] + start, SampleFields::kVelocities);
         CHECK_VEC3_NEAR(s.transform.position, raw.points[i], 1e-12);
       }
       // Velocity vs a finite difference of positions (C1 in time: the times are the knots).
       for (int k = 0; k < 13; ++k) {
         const double t = 0.1 + 0.3 * k;
         const double h = 1e-6;
-        const glm::dvec3 fd = (rail.sample(t + start + h).transform.position - rail.sample(t + start - h).transform.position) / (2 * h);
-        CHECK_VEC3_NEAR(rail.sample(t + start).velocity, fd, 1e-5 * (1 + len3(fd)));
+        const glm::dvec3 fd = (rail.sample(t + start + h, SampleFields::kVelocities).transform.position - rail.sample(t + start - h, SampleFields::kVelocities).transform.position) / (2 * h);
+        CHECK_VEC3_NEAR(rail.sample(t + start, SampleFields::kVelocities).velocity, fd, 1e-5 * (1 + len3(fd)));
       }
     }
   }
@@ -341,7 +341,7 @@ TEST_SUITE("RailChannels") {
       const BakedRail rail = make_rail(r, helix_path());
       const double T = rail.duration();
       for (double t : {0.3, 1.7, 10.0, 0.5 * T, T - 0.01}) {
-        const RailSample a = rail.sample(t), b = rail.sample(2 * T - t);
+        const RailSample a = rail.sample(t, SampleFields::kVelocities), b = rail.sample(2 * T - t, SampleFields::kVelocities);
         CHECK(quat_distance(a.transform.rotation, b.transform.rotation) <= 1e-12);
         CHECK_VEC3_NEAR(a.transform.position, b.transform.position, 1e-12);
         CHECK_VEC3_NEAR(a.velocity, -b.velocity, 1e-9);
@@ -372,7 +372,7 @@ TEST_SUITE("RailChannels") {
       r.orientation.target = {1, 8, 2};
       r.roll = {{0.0, 0.0}, {10.0, 0.7}, {30.0, -0.4}};
       const BakedRail rail = make_rail(r, helix_path());
-      const auto worst = check_rail([&](double t) { return rail.sample(t); }, 0.01, rail.duration() - 0.01);
+      const auto worst = check_rail([&](double t) { return rail.sample(t, SampleFields::kVelocities); }, 0.01, rail.duration() - 0.01);
       INFO("mode ", std::string(orientation_mode_name(mode)));
       MESSAGE(std::string(orientation_mode_name(mode)), ": worst relative velocity error ", worst.first, ", angular ", worst.second);
       CHECK(worst.first <= 1e-6);
@@ -389,7 +389,7 @@ TEST_SUITE("RailChannels") {
       rails[1].timing.speed = 2.0;
       Result<RailSet> set = build_rail_set(paths, rails);
       REQUIRE(set.ok());
-      const auto worst = check_rail([&](double t) { return set->sample(0, t); }, 0.01, 7.0);
+      const auto worst = check_rail([&](double t) { return set->sample(0, t, nullptr, SampleFields::kVelocities); }, 0.01, 7.0);
       MESSAGE("look-at target rail: worst relative velocity error ", worst.first, ", angular ", worst.second);
       CHECK(worst.first <= 1e-6);
       CHECK(worst.second <= 1e-4);
@@ -408,7 +408,7 @@ TEST_SUITE("RailChannels") {
       smooth.alpha = 0.0;
       smooth.alpha_given = true;
       const BakedRail rail = make_rail(r, smooth);
-      const auto worst = check_rail([&](double t) { return rail.sample(t); }, 0.01, 1.99);
+      const auto worst = check_rail([&](double t) { return rail.sample(t, SampleFields::kVelocities); }, 0.01, 1.99);
       CHECK(worst.first <= 1e-6);
       CHECK(worst.second <= 1e-4);
     }
@@ -420,20 +420,20 @@ TEST_SUITE("RailChannels") {
       const BakedRail loop = make_rail(r, helix_path());
       const double T = loop.duration();
       const double e = 1e-6;
-      const glm::dvec3 after_start = angular_velocity(loop.sample(T).transform.rotation, loop.sample(T + e).transform.rotation, e);
+      const glm::dvec3 after_start = angular_velocity(loop.sample(T, SampleFields::kVelocities).transform.rotation, loop.sample(T + e, SampleFields::kVelocities).transform.rotation, e);
       CHECK(len3(after_start) > 0.05);
-      CHECK_VEC3_NEAR(loop.sample(T).angular_velocity, after_start, 1e-4);
-      CHECK_VEC3_NEAR(loop.sample(0.0).angular_velocity, after_start, 1e-4);
+      CHECK_VEC3_NEAR(loop.sample(T, SampleFields::kVelocities).angular_velocity, after_start, 1e-4);
+      CHECK_VEC3_NEAR(loop.sample(0.0, SampleFields::kVelocities).angular_velocity, after_start, 1e-4);
       r.wrap = WrapMode::kClamp;
       const BakedRail clamp = make_rail(r, helix_path());
-      CHECK_VEC3_NEAR(clamp.sample(0.0).angular_velocity, after_start, 1e-4);
-      CHECK_VEC3_NEAR(clamp.sample(-1.0).angular_velocity, glm::dvec3(0.0), 0.0);
-      CHECK_VEC3_NEAR(clamp.sample(T + 1.0).angular_velocity, glm::dvec3(0.0), 0.0);
+      CHECK_VEC3_NEAR(clamp.sample(0.0, SampleFields::kVelocities).angular_velocity, after_start, 1e-4);
+      CHECK_VEC3_NEAR(clamp.sample(-1.0, SampleFields::kVelocities).angular_velocity, glm::dvec3(0.0), 0.0);
+      CHECK_VEC3_NEAR(clamp.sample(T + 1.0, SampleFields::kVelocities).angular_velocity, glm::dvec3(0.0), 0.0);
       r.wrap = WrapMode::kPingPong;
       const BakedRail ping = make_rail(r, helix_path());
-      const glm::dvec3 before_end = angular_velocity(ping.sample(T - e).transform.rotation, ping.sample(T).transform.rotation, e);
-      CHECK_VEC3_NEAR(ping.sample(T).angular_velocity, before_end, 1e-4);
-      CHECK_VEC3_NEAR(ping.sample(T + 1e-3).angular_velocity, -before_end, 1e-3);
+      const glm::dvec3 before_end = angular_velocity(ping.sample(T - e, SampleFields::kVelocities).transform.rotation, ping.sample(T, SampleFields::kVelocities).transform.rotation, e);
+      CHECK_VEC3_NEAR(ping.sample(T, SampleFields::kVelocities).angular_velocity, before_end, 1e-4);
+      CHECK_VEC3_NEAR(ping.sample(T + 1e-3, SampleFields::kVelocities).angular_velocity, -before_end, 1e-3);
     }
   }
 }

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "pathrail/rail/rail_batch.hpp"
+#include "pathrail/rail/rail_jobs.hpp"
 #include "rail_helpers.hpp"
 
 namespace {
@@ -125,7 +126,7 @@ double frame_time(const BakedRail& rail, int k) { return -1.0 + (2.0 * rail.dura
 
 std::uint64_t golden_hash(const RailSet& set, std::size_t index) {
   std::vector<RailSample> samples(1000);
-  for (int k = 0; k < 1000; ++k) samples[k] = set.sample(index, frame_time(set.rails()[index], k));
+  for (int k = 0; k < 1000; ++k) samples[k] = set.sample(index, frame_time(set.rails()[index], k), nullptr, SampleFields::kVelocities);
   return fnv1a(samples.data(), samples.size() * sizeof(RailSample));
 }
 
@@ -139,24 +140,37 @@ TEST_SUITE("RailContracts") {
     const RailSet& set = f.set;
     std::vector<RailCursor> cursors(set.rails().size());
     std::vector<RailSample> all(set.rails().size());
+    std::vector<TransformF> frame(set.rails().size());
+    WorkerPool pool(2);  // its threads start here, before counting
+    RailTransformsJob job;
+    job.set = &set;
+    job.count = set.rails().size();
+    job.out_f = frame.data();
     double sink = 0.0;
     auto run = [&](int count) {
       for (int k = 0; k < count; ++k) {
         for (std::size_t i : f.rails) {
           const BakedRail& rail = set.rails()[i];
           const double t = -2.0 + (2.5 * rail.duration() + 4.0) * k / count;
-          sink += set.sample(i, t, &cursors[i]).transform.rotation.w;
-          sink += set.sample(i, t).transform.position.x;
-          sink += rail.sample(t).velocity.x + rail.wrap_time(t) + rail.position_at(t).y;
+          sink += set.sample(i, t, &cursors[i], SampleFields::kVelocities).transform.rotation.w;
+          sink += set.sample(i, t, nullptr, SampleFields::kVelocities).transform.position.x;
+          sink += rail.sample(t, SampleFields::kVelocities).velocity.x + rail.wrap_time(t) + rail.position_at(t).y;
+          sink += set.sample(i, t, &cursors[i]).distance + set.transform_at(i, t).position.z;
+          sink += rail.transform_at_f(t, glm::dvec3(1, 2, 3), &cursors[i]).rotation.w;
+          sink += rail.sample_at_distance(t, &cursors[i]).transform.position.y;
         }
-        set.sample_all(0.01 * k, all.data(), all.size());
+        set.sample_all(0.01 * k, all.data(), all.size(), SampleFields::kVelocities);
         sink += all[0].yfov;
+        job.time = 0.01 * k;
+        CHECK(run_job(job, pool, 2));
+        sink += frame[1].position.x;
       }
     };
     run(100);  // warm up
-    // Each round samples every rail three ways (set with cursor, set, the rail itself) plus sample_all:
-    // about 10^5 samples in all.
-    const int per_round = static_cast<int>(f.rails.size() * 3 + all.size());
+    // Each round samples every rail six ways (set with and without cursor and velocities, the rail
+    // itself, transform_at, transform_at_f, sample_at_distance) plus sample_all and a job run on a
+    // pool: about 10^5 samples in all.
+    const int per_round = static_cast<int>(f.rails.size() * 6 + all.size() * 2);
     const int count = pathrail_test::property_count(100000) / per_round;
     const long long before = g_allocations.load();
     run(count);
@@ -183,7 +197,7 @@ TEST_SUITE("RailContracts") {
         for (int k = 0; k < frames; ++k) {
           const double t = frame_time(set.rails()[i], k * 1000 / frames);
           // Alternate the cursor and the rail's own sampler (look-at-rail needs the set).
-          (*out)[r * frames + k] = (k % 2) ? set.sample(i, t, &cursor) : set.sample(i, t);
+          (*out)[r * frames + k] = (k % 2) ? set.sample(i, t, &cursor, SampleFields::kVelocities) : set.sample(i, t, nullptr, SampleFields::kVelocities);
         }
       }
     };
@@ -248,15 +262,15 @@ TEST_SUITE("RailContracts") {
       }
       for (double t : {nan, inf, -inf, 1e300, -1e300, std::numeric_limits<double>::denorm_min()}) {
         CAPTURE(t);
-        const RailSample s = f.set.sample(i, t);
+        const RailSample s = f.set.sample(i, t, nullptr, SampleFields::kVelocities);
         CHECK(sample_finite(s));
         CHECK(orthonormality_error(s.transform.rotation) <= 1e-12);
         RailCursor cursor;
-        CHECK(sample_finite(f.set.sample(i, t, &cursor)));
+        CHECK(sample_finite(f.set.sample(i, t, &cursor, SampleFields::kVelocities)));
         CHECK(finite3(rail.position_at(t)));
       }
       // NaN samples the start (README).
-      const RailSample at_nan = f.set.sample(i, nan), at_start = f.set.sample(i, rail.start_time());
+      const RailSample at_nan = f.set.sample(i, nan, nullptr, SampleFields::kVelocities), at_start = f.set.sample(i, rail.start_time(), nullptr, SampleFields::kVelocities);
       CHECK_VEC3_NEAR(at_nan.transform.position, at_start.transform.position, 0.0);
       CHECK(quat_distance(at_nan.transform.rotation, at_start.transform.rotation) == 0.0);
     }
@@ -269,13 +283,13 @@ TEST_SUITE("RailBatch") {
     for (std::size_t i : f.rails) {
       CAPTURE(i);
       std::vector<RailSample> batch(240), single(240);
-      sample_frames(f.set, i, -0.5, 60.0, batch.data(), batch.size());
-      for (std::size_t k = 0; k < single.size(); ++k) single[k] = f.set.sample(i, -0.5 + static_cast<double>(k) / 60.0);
+      sample_frames(f.set, i, -0.5, 60.0, batch.data(), batch.size(), nullptr, SampleFields::kVelocities);
+      for (std::size_t k = 0; k < single.size(); ++k) single[k] = f.set.sample(i, -0.5 + static_cast<double>(k) / 60.0, nullptr, SampleFields::kVelocities);
       CHECK(std::memcmp(batch.data(), single.data(), single.size() * sizeof(RailSample)) == 0);
       if (f.set.rails()[i].target_rail_index() < 0) {
         std::vector<RailSample> own(240);
         RailCursor cursor;
-        sample_frames(f.set.rails()[i], -0.5, 60.0, own.data(), own.size(), &cursor);
+        sample_frames(f.set.rails()[i], -0.5, 60.0, own.data(), own.size(), &cursor, SampleFields::kVelocities);
         CHECK(std::memcmp(own.data(), single.data(), single.size() * sizeof(RailSample)) == 0);
       }
     }

@@ -146,7 +146,7 @@ TEST_SUITE("rail follow timing") {
       const double t = hand.times[k];
       CHECK(track.sample_time(k) == t);
       CHECK(track.sample_distance(k) == hand.distances[k]);
-      const RailSample s = set.sample(1, t);
+      const RailSample s = set.sample(1, t, nullptr, SampleFields::kVelocities);
       CHECK(s.distance == hand.distances[k]);  // open path: the unwrapped distance is the distance
       CHECK(camera.travel(t) == hand.distances[k]);
       // Velocity along the path (the rail's tangent is +x).
@@ -158,9 +158,9 @@ TEST_SUITE("rail follow timing") {
       }
     }
     // Before the start and after the end the camera holds (clamp wrap), as the bake clamps.
-    CHECK(set.sample(1, -3.0).distance == hand.distances.front());
-    CHECK(set.sample(1, 100.0).distance == hand.distances.back());
-    CHECK(set.sample(1, 100.0).velocity == glm::dvec3(0.0));
+    CHECK(set.sample(1, -3.0, nullptr, SampleFields::kVelocities).distance == hand.distances.front());
+    CHECK(set.sample(1, 100.0, nullptr, SampleFields::kVelocities).distance == hand.distances.back());
+    CHECK(set.sample(1, 100.0, nullptr, SampleFields::kVelocities).velocity == glm::dvec3(0.0));
   }
 
   TEST_CASE("the same path with a start offset: the camera starts with its target") {
@@ -183,7 +183,7 @@ TEST_SUITE("rail follow timing") {
       if (k == steps && track.sample_time(k) != hand.times[k]) break;
       CHECK(track.sample_distance(k) == hand.distances[k]);
       // Rail time t -> motion time t - start -> start + that: within round-off of the sample time.
-      CHECK(set.sample(0, hand.times[k]).distance == doctest::Approx(hand.distances[k]).epsilon(1e-12));
+      CHECK(set.sample(0, hand.times[k], nullptr, SampleFields::kVelocities).distance == doctest::Approx(hand.distances[k]).epsilon(1e-12));
     }
     // From rest toward a goal moving forward, the camera never goes backward and ends behind it.
     for (std::size_t k = 0; k <= steps; ++k) CHECK(track.sample_velocity(k) >= 0.0);
@@ -208,7 +208,7 @@ TEST_SUITE("rail follow timing") {
       options.smoothing_time = smoothing;
       const HandTrack hand = step_by_hand(camera.path(), set.rails()[0], options, 120.0, track.sample_count() - 1);
       int seam_crossings = 0;
-      double previous = set.sample(1, 0.0).distance;
+      double previous = set.sample(1, 0.0, nullptr, SampleFields::kVelocities).distance;
       for (std::size_t k = 0; k < track.sample_count(); ++k) {
         CAPTURE(k);
         if (track.sample_time(k) == hand.times[k]) CHECK(track.sample_distance(k) == hand.distances[k]);
@@ -216,7 +216,7 @@ TEST_SUITE("rail follow timing") {
         if (k > 0) CHECK(std::fabs(track.sample_distance(k) - track.sample_distance(k - 1)) < 0.05 * L);
         CHECK(track.sample_velocity(k) >= -1e-9);  // forward only: never the long way back
         const double t = track.sample_time(k);
-        const double d = set.sample(1, t).distance;
+        const double d = set.sample(1, t, nullptr, SampleFields::kVelocities).distance;
         CHECK(d >= 0.0);
         CHECK(d < L);
         CHECK(d == doctest::Approx(std::fmod(track.sample_distance(k), L) + (track.sample_distance(k) < 0 ? L : 0.0)).epsilon(1e-12));
@@ -259,7 +259,7 @@ TEST_SUITE("rail follow timing") {
       const double t = camera.start_time() + k / fps;
       CAPTURE(t);
       const double travel = camera.travel(t);
-      const double d = set.sample(1, t).distance;
+      const double d = set.sample(1, t, nullptr, SampleFields::kVelocities).distance;
       CHECK(std::fabs(std::remainder(travel - d, L)) <= 1e-9 * (L + std::fabs(travel)));
       // The camera never moves more than a small part of a lap per frame, restarts included.
       CHECK(std::fabs(travel - previous_travel) < 0.25 * L);
@@ -307,8 +307,8 @@ TEST_SUITE("rail follow timing") {
     for (std::size_t k = 0; k + 1 < third.sample_count(); ++k) CHECK(third.sample_distance(k) == hand.distances[k]);
     // Each camera behind the one it follows once settled (lags add up).
     const double t = 2.0;
-    CHECK(set.sample(1, t).distance < set.sample(2, t).distance);
-    CHECK(set.sample(0, t).distance < set.sample(1, t).distance);
+    CHECK(set.sample(1, t, nullptr, SampleFields::kVelocities).distance < set.sample(2, t, nullptr, SampleFields::kVelocities).distance);
+    CHECK(set.sample(0, t, nullptr, SampleFields::kVelocities).distance < set.sample(1, t, nullptr, SampleFields::kVelocities).distance);
   }
 
   TEST_CASE("follow timing validation errors name the field") {
@@ -429,7 +429,7 @@ TEST_SUITE("rail follow timing") {
       for (std::size_t k = 0; k < track.sample_count(); ++k) {
         if (track.sample_time(k) != hand.times[k]) break;  // a shorter last step
         CHECK(track.sample_distance(k) == hand.distances[k]);
-        const RailSample s = set.sample(1, hand.times[k]);
+        const RailSample s = set.sample(1, hand.times[k], nullptr, SampleFields::kVelocities);
         CHECK(std::isfinite(s.distance));
         CHECK(s.distance >= 0.0);
         CHECK(s.distance <= L);
@@ -438,7 +438,7 @@ TEST_SUITE("rail follow timing") {
       // Between samples and outside the motion, still finite and on the path, every wrap mode.
       for (int i = 0; i < 20; ++i) {
         const double t = uniform(rng, -2.0, 2.0 * rail.duration() + 2.0);
-        const RailSample s = set.sample(1, t);
+        const RailSample s = set.sample(1, t, nullptr, SampleFields::kVelocities);
         CHECK(std::isfinite(s.distance));
         CHECK(s.distance >= 0.0);
         CHECK(s.distance <= L);

@@ -118,7 +118,7 @@ BakedRail built_on(const RawRail& raw, const std::shared_ptr<const BakedPath>& p
 void check_same_samples(const BakedRail& a, const BakedRail& b) {
   for (int k = -2; k <= 202; ++k) {
     const double t = k / 200.0;
-    const RailSample sa = a.sample(t), sb = b.sample(t);
+    const RailSample sa = a.sample(t, SampleFields::kVelocities), sb = b.sample(t, SampleFields::kVelocities);
     CAPTURE(t);
     CHECK(same_bits(sa.transform.rotation, sb.transform.rotation));
     CHECK(same_bits(sa.transform.scale, sb.transform.scale));
@@ -311,10 +311,10 @@ TEST_SUITE("RailKeyAnchors") {
     const RawPath edited = line_through({0, 1, 1.5, 2, 3});
     const BakedRail rail = make_rail(r, edited);
     const std::vector<double>& knots = rail.path().cumulative_lengths();
-    CHECK(rail.sample(knots[1]).transform.scale == glm::dvec3(2.0));
-    CHECK(rail.sample(knots[4]).transform.scale == glm::dvec3(4.0));
-    CHECK(rail.sample(knots[1]).yfov == 0.5);
-    CHECK(rail.sample(knots[4]).yfov == 1.5);
+    CHECK(rail.sample(knots[1], SampleFields::kVelocities).transform.scale == glm::dvec3(2.0));
+    CHECK(rail.sample(knots[4], SampleFields::kVelocities).transform.scale == glm::dvec3(4.0));
+    CHECK(rail.sample(knots[1], SampleFields::kVelocities).yfov == 0.5);
+    CHECK(rail.sample(knots[4], SampleFields::kVelocities).yfov == 1.5);
     CHECK(std::fabs(knots[4] - 3.0) < 1e-12);  // x = 3, the old knot 3
     CHECK(rail.markers().marker(0).distance == knots[4]);
     CHECK(rail.markers().marker(1).distance == 0.5 * rail.path().length());
@@ -329,9 +329,9 @@ TEST_SUITE("RailKeyAnchors") {
     CHECK(r.markers[0].key == std::optional<std::size_t>(2));
     const BakedRail rail = make_rail(r, line_through({0, 1, 3}));  // x = 2 removed
     const std::vector<double>& knots = rail.path().cumulative_lengths();
-    CHECK(rail.sample(knots[1]).transform.scale == glm::dvec3(2.0));
-    CHECK(rail.sample(knots[2]).transform.scale == glm::dvec3(4.0));
-    CHECK(rail.sample(knots[2]).yfov == 1.5);
+    CHECK(rail.sample(knots[1], SampleFields::kVelocities).transform.scale == glm::dvec3(2.0));
+    CHECK(rail.sample(knots[2], SampleFields::kVelocities).transform.scale == glm::dvec3(4.0));
+    CHECK(rail.sample(knots[2], SampleFields::kVelocities).yfov == 1.5);
 
     // Knot 2 now carries scale key 2, yfov key 1 and marker 0: refused at the first, untouched.
     const RawRail before = r;
@@ -359,7 +359,7 @@ TEST_SUITE("RailKeyAnchors") {
     CHECK(r.camera.yfov_keys[0].second == 0.5);
     REQUIRE(r.markers.size() == 1);
     CHECK(r.markers[0].name == "half");
-    CHECK(make_rail(r, line_through({0, 1})).sample(1.0).transform.scale == glm::dvec3(2.0));
+    CHECK(make_rail(r, line_through({0, 1})).sample(1.0, SampleFields::kVelocities).transform.scale == glm::dvec3(2.0));
   }
 
   TEST_CASE("remap_knot_anchors leaves distance-only rails alone and refuses what it cannot remap") {

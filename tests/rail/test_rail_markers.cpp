@@ -212,7 +212,7 @@ TEST_SUITE("RailMarkers") {
           const double m = s - 2.0 * L * std::floor(s / (2.0 * L));
           position = L - std::fabs(L - m);
         }
-        const double sampled = r.sample(t).distance;
+        const double sampled = r.sample(t, SampleFields::kVelocities).distance;
         // On a closed path the lap's end and the next lap's start are the same place.
         const double gap = std::fabs(position - sampled);
         CHECK((gap <= 1e-9 * (1.0 + L) || (baked->closed() && std::fabs(gap - L) <= 1e-9 * (1.0 + L))));

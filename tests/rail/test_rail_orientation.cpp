@@ -22,14 +22,14 @@ double check_rmf_rail(const BakedRail& rail, int count, double twist_rate, Forwa
   double worst_rate = 0.0, worst_tangent = 0.0, worst_ortho = 0.0, worst_dot = 1.0;
   for (int k = 0; k <= count; ++k) {
     const double d = L * k / count;
-    const RailSample s = rail.sample(d);
+    const RailSample s = rail.sample(d, SampleFields::kVelocities);
     REQUIRE(sample_finite(s));
     worst_ortho = std::fmax(worst_ortho, orthonormality_error(s.transform.rotation));
     const glm::dvec3 forward = world_forward(s, axis), up = world_up(s, axis);
     if (d > 2 * h && d < L - 2 * h) {
       worst_tangent = std::fmax(worst_tangent, len3(forward - fd_tangent(rail, d)));
       // The frame's angular velocity per unit distance, projected on the tangent.
-      const glm::dquat a = rail.sample(d - h).transform.rotation, b = rail.sample(d + h).transform.rotation;
+      const glm::dquat a = rail.sample(d - h, SampleFields::kVelocities).transform.rotation, b = rail.sample(d + h, SampleFields::kVelocities).transform.rotation;
       const glm::dvec3 w = angular_velocity(a, b, 2 * h);
       worst_rate = std::fmax(worst_rate, std::fabs(dot3(w, forward) - twist_rate));
     }
@@ -83,7 +83,7 @@ TEST_SUITE("RailOrientation") {
       const double rate = check_rmf_rail(rail, 400, 0.0, axis);
       if (axis == ForwardAxis::kNegZ) MESSAGE("helix: worst |angular velocity . tangent| per unit distance ", rate);
       // Up seeding: the start's local up is `up` made perpendicular to the start tangent.
-      const RailSample s0 = rail.sample(0.0);
+      const RailSample s0 = rail.sample(0.0, SampleFields::kVelocities);
       const glm::dvec3 t0 = unit3(path.derivatives({0, 0.0}).d1);
       const glm::dvec3 n0 = unit3(glm::dvec3(0, 1, 0) - t0.y * t0);
       CHECK_VEC3_NEAR(world_forward(s0, axis), t0, 1e-14);
@@ -93,7 +93,7 @@ TEST_SUITE("RailOrientation") {
     const BakedRail a = make_rail(speed_rail(OrientationMode::kRmf, ForwardAxis::kNegZ), raw);
     const BakedRail b = make_rail(speed_rail(OrientationMode::kRmf, ForwardAxis::kPosY), raw);
     for (double d = 0.0; d < path.length(); d += 0.77) {
-      CHECK_VEC3_NEAR(world_up(a.sample(d), ForwardAxis::kNegZ), world_up(b.sample(d), ForwardAxis::kPosY), 1e-12);
+      CHECK_VEC3_NEAR(world_up(a.sample(d, SampleFields::kVelocities), ForwardAxis::kNegZ), world_up(b.sample(d, SampleFields::kVelocities), ForwardAxis::kPosY), 1e-12);
     }
   }
 
@@ -107,14 +107,14 @@ TEST_SUITE("RailOrientation") {
     check_rmf_rail(rail, 800, 0.0);
     const double L = path.length();
     for (int k = 0; k <= 1000; ++k) {
-      const RailSample s = rail.sample(L * k / 1000);
+      const RailSample s = rail.sample(L * k / 1000, SampleFields::kVelocities);
       const glm::dvec3 forward = world_forward(s, ForwardAxis::kNegZ), up = world_up(s, ForwardAxis::kNegZ);
       // The local up stays in the loop's plane, turned +90 degrees from the tangent (towards the centre).
       CHECK_VEC3_NEAR(up, cross3({0, 0, 1}, forward), 1e-9);
     }
     // Loop closes: the frame just before L equals the frame at 0 and at L.
-    CHECK(quat_distance(rail.sample(L - 1e-7).transform.rotation, rail.sample(0.0).transform.rotation) <= 1e-6);
-    CHECK(quat_distance(rail.sample(L).transform.rotation, rail.sample(0.0).transform.rotation) <= 1e-12);
+    CHECK(quat_distance(rail.sample(L - 1e-7, SampleFields::kVelocities).transform.rotation, rail.sample(0.0, SampleFields::kVelocities).transform.rotation) <= 1e-6);
+    CHECK(quat_distance(rail.sample(L, SampleFields::kVelocities).transform.rotation, rail.sample(0.0, SampleFields::kVelocities).transform.rotation) <= 1e-12);
   }
 
   TEST_CASE("rmf on a twisted closed loop: the twist is spread by distance and the loop closes") {
@@ -138,14 +138,14 @@ TEST_SUITE("RailOrientation") {
     const double rate = check_rmf_rail(rail, 800, rmf.closing_twist() / L);
     MESSAGE("twisted loop: worst twist-rate error ", rate, " (expected rate ", rmf.closing_twist() / L, " rad per unit)");
     // Loop closes, including at exactly L (clamp end on a closed path) and just before it.
-    const glm::dquat start = rail.sample(0.0).transform.rotation;
-    CHECK(quat_distance(rail.sample(L).transform.rotation, start) <= 1e-12);
-    CHECK(quat_distance(rail.sample(L - 1e-7).transform.rotation, start) <= 1e-6);
+    const glm::dquat start = rail.sample(0.0, SampleFields::kVelocities).transform.rotation;
+    CHECK(quat_distance(rail.sample(L, SampleFields::kVelocities).transform.rotation, start) <= 1e-12);
+    CHECK(quat_distance(rail.sample(L - 1e-7, SampleFields::kVelocities).transform.rotation, start) <= 1e-6);
     // A loop rail wraps into the same frames.
     RawRail looped = speed_rail();
     looped.wrap = WrapMode::kLoop;
     const BakedRail loop = make_rail(looped, raw);
-    CHECK(quat_distance(loop.sample(L + 1.25).transform.rotation, rail.sample(1.25).transform.rotation) <= 1e-9);
+    CHECK(quat_distance(loop.sample(L + 1.25, SampleFields::kVelocities).transform.rotation, rail.sample(1.25, SampleFields::kVelocities).transform.rotation) <= 1e-9);
   }
 
   TEST_CASE("rmf on a straight line is constant, also vertical and through a vertical corner") {
@@ -156,7 +156,7 @@ TEST_SUITE("RailOrientation") {
       const glm::dvec3 up = glm::dvec3(0.2, 1, 0.1);
       const glm::dvec3 n = unit3(up - dot3(up, t) * t);
       for (double d = 0.0; d <= 5.0; d += 0.25) {
-        const RailSample s = rail.sample(d);
+        const RailSample s = rail.sample(d, SampleFields::kVelocities);
         CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), t, 1e-14);
         CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), n, 1e-14);
       }
@@ -167,7 +167,7 @@ TEST_SUITE("RailOrientation") {
       const RawPath raw = linear_path({{0, 0, 0}, {0, 10, 0}});
       const BakedRail rail = make_rail(speed_rail(), raw);
       for (double d = 0.0; d <= 10.0; d += 0.5) {
-        const RailSample s = rail.sample(d);
+        const RailSample s = rail.sample(d, SampleFields::kVelocities);
         REQUIRE(sample_finite(s));
         CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-14);
         CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), glm::dvec3(0, 0, 1), 1e-14);
@@ -180,14 +180,14 @@ TEST_SUITE("RailOrientation") {
       const RawPath raw = linear_path({{0, 0, 0}, {0, 0, -5}, {0, 5, -10}});
       const BakedRail rail = make_rail(speed_rail(), raw);
       const double c = std::sqrt(0.5);
-      const RailSample before = rail.sample(2.0), after = rail.sample(5.0 + 3.0);
+      const RailSample before = rail.sample(2.0, SampleFields::kVelocities), after = rail.sample(5.0 + 3.0, SampleFields::kVelocities);
       CHECK_VEC3_NEAR(world_up(before, ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-12);
       CHECK_VEC3_NEAR(world_forward(after, ForwardAxis::kNegZ), glm::dvec3(0, c, -c), 1e-12);
       CHECK_VEC3_NEAR(world_up(after, ForwardAxis::kNegZ), glm::dvec3(0, c, c), 1e-12);
       // Straight up after a corner: the up then points backwards (+z).
       const RawPath raw2 = linear_path({{0, 0, 0}, {0, 0, -5}, {0, 5, -5}});
       const BakedRail rail2 = make_rail(speed_rail(), raw2);
-      CHECK_VEC3_NEAR(world_up(rail2.sample(7.0), ForwardAxis::kNegZ), glm::dvec3(0, 0, 1), 1e-12);
+      CHECK_VEC3_NEAR(world_up(rail2.sample(7.0, SampleFields::kVelocities), ForwardAxis::kNegZ), glm::dvec3(0, 0, 1), 1e-12);
     }
   }
 
@@ -204,14 +204,14 @@ TEST_SUITE("RailOrientation") {
     const double u_cusp = (30.0 - std::sqrt(468.0)) / 24.0;
     const double f = 9 * u_cusp * (1 - u_cusp) * (1 - u_cusp) + 3 * u_cusp * u_cusp * (1 - u_cusp) - 2 * u_cusp * u_cusp * u_cusp;
     REQUIRE(rail.path().length() == doctest::Approx(2.0 * f + 2.0).epsilon(1e-9));
-    const RailSample before = rail.sample(0.5 * f);
+    const RailSample before = rail.sample(0.5 * f, SampleFields::kVelocities);
     const glm::dvec3 up_before = world_up(before, ForwardAxis::kNegZ);
     CHECK_VEC3_NEAR(world_forward(before, ForwardAxis::kNegZ), e, 1e-12);
     CHECK(std::fabs(dot3(up_before, e)) < 1e-12);
     // Many queries just past the cusp (inside the frame interval that holds it) and further on.
     int checked = 0;
     for (double d = f + 1e-9; d < 2.0 * f + 2.0; d += (d < f + 0.1 ? 7.3e-4 : 0.05)) {
-      const RailSample s = rail.sample(d);
+      const RailSample s = rail.sample(d, SampleFields::kVelocities);
       REQUIRE(sample_finite(s));
       CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), -e, 1e-9);
       CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), up_before, 1e-9);
@@ -229,21 +229,21 @@ TEST_SUITE("RailOrientation") {
       RawRail r = speed_rail(mode);
       const BakedRail rail = make_rail(r, raw);
       for (double d = 0.0; d <= 16.0; d += 0.5) {
-        const RailSample s = rail.sample(d);
+        const RailSample s = rail.sample(d, SampleFields::kVelocities);
         // The up stays in the square's plane, +90 degrees from the tangent (towards the inside).
         CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), cross3({0, 0, 1}, world_forward(s, ForwardAxis::kNegZ)), 1e-12);
       }
-      CHECK(quat_distance(rail.sample(16.0).transform.rotation, rail.sample(0.0).transform.rotation) <= 1e-12);
+      CHECK(quat_distance(rail.sample(16.0, SampleFields::kVelocities).transform.rotation, rail.sample(0.0, SampleFields::kVelocities).transform.rotation) <= 1e-12);
     }
     // Keys timing on the closed square, clamped: at T it is back at the start with distance L.
     RawRail keys;
     keys.name = "rail";
     keys.path = "path";
     const BakedRail rail = make_rail(keys, raw);
-    const RailSample end = rail.sample(4.0);
+    const RailSample end = rail.sample(4.0, SampleFields::kVelocities);
     CHECK(end.distance == path.length());
     CHECK_VEC3_NEAR(end.transform.position, glm::dvec3(0.0), 1e-15);
-    CHECK(quat_distance(end.transform.rotation, rail.sample(0.0).transform.rotation) <= 1e-12);
+    CHECK(quat_distance(end.transform.rotation, rail.sample(0.0, SampleFields::kVelocities).transform.rotation) <= 1e-12);
   }
 
   TEST_CASE("rmf on S-curves with an inflection: no flip") {
@@ -253,7 +253,7 @@ TEST_SUITE("RailOrientation") {
       const BakedRail rail = make_rail(speed_rail(), raw);
       check_rmf_rail(rail, 400, 0.0);
       const double L = rail.path().length();
-      for (int k = 0; k <= 200; ++k) CHECK_VEC3_NEAR(world_up(rail.sample(L * k / 200), ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-12);
+      for (int k = 0; k <= 200; ++k) CHECK_VEC3_NEAR(world_up(rail.sample(L * k / 200, SampleFields::kVelocities), ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-12);
     }
     {
       // In a vertical plane with up in it: the local up stays in the plane, +90 degrees from the
@@ -263,7 +263,7 @@ TEST_SUITE("RailOrientation") {
       check_rmf_rail(rail, 400, 0.0);
       const double L = rail.path().length();
       for (int k = 0; k <= 200; ++k) {
-        const RailSample s = rail.sample(L * k / 200);
+        const RailSample s = rail.sample(L * k / 200, SampleFields::kVelocities);
         CHECK_VEC3_NEAR(world_up(s, ForwardAxis::kNegZ), cross3({0, 0, 1}, world_forward(s, ForwardAxis::kNegZ)), 1e-9);
       }
     }
@@ -276,7 +276,7 @@ TEST_SUITE("RailOrientation") {
       const double L = rail.path().length();
       for (int k = 1; k < 300; ++k) {
         const double d = L * k / 300;
-        const RailSample s = rail.sample(d);
+        const RailSample s = rail.sample(d, SampleFields::kVelocities);
         const glm::dvec3 t = fd_tangent(rail, d);
         CHECK(orthonormality_error(s.transform.rotation) <= 1e-12);
         CHECK_VEC3_NEAR(world_forward(s, axis), t, 1e-7);
@@ -288,15 +288,15 @@ TEST_SUITE("RailOrientation") {
     const BakedRail tangent = make_rail(speed_rail(OrientationMode::kTangent), vertical);
     const BakedRail rmf = make_rail(speed_rail(OrientationMode::kRmf), vertical);
     for (double d = 0.0; d < 4.0; d += 0.5) {  // the vertical first segment (d = 4 starts the next)
-      const RailSample s = tangent.sample(d);
+      const RailSample s = tangent.sample(d, SampleFields::kVelocities);
       REQUIRE(sample_finite(s));
       CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-14);
-      CHECK(quat_distance(s.transform.rotation, rmf.sample(d).transform.rotation) <= 1e-14);
+      CHECK(quat_distance(s.transform.rotation, rmf.sample(d, SampleFields::kVelocities).transform.rotation) <= 1e-14);
     }
     // On the vertical loop, every sample is finite and along the tangent (it passes through +-up).
     const BakedRail loop = make_rail(speed_rail(OrientationMode::kTangent), vertical_loop_path());
     for (int k = 0; k <= 1000; ++k) {
-      const RailSample s = loop.sample(loop.path().length() * k / 1000);
+      const RailSample s = loop.sample(loop.path().length() * k / 1000, SampleFields::kVelocities);
       REQUIRE(sample_finite(s));
       CHECK(orthonormality_error(s.transform.rotation) <= 1e-12);
     }
@@ -311,7 +311,7 @@ TEST_SUITE("RailOrientation") {
       const BakedRail rail = make_rail(r, helix_path());
       const double L = rail.path().length();
       for (int k = 0; k <= 100; ++k) {
-        const RailSample s = rail.sample(L * k / 100);
+        const RailSample s = rail.sample(L * k / 100, SampleFields::kVelocities);
         const glm::dvec3 aim = unit3(target - s.transform.position);
         CHECK_VEC3_NEAR(world_forward(s, axis), aim, 1e-13);
         const glm::dvec3 up(0, 1, 0);
@@ -323,15 +323,15 @@ TEST_SUITE("RailOrientation") {
     r.orientation.has_target = true;
     r.orientation.target = {3, 0, -4};
     const BakedRail rail = make_rail(r, linear_path({{0, 0, 0}, {6, 0, -8}}));
-    const RailSample on = rail.sample(5.0);
+    const RailSample on = rail.sample(5.0, SampleFields::kVelocities);
     REQUIRE(sample_finite(on));
     CHECK_VEC3_NEAR(world_forward(on, ForwardAxis::kNegZ), glm::dvec3(0.6, 0, -0.8), 1e-14);
-    CHECK_VEC3_NEAR(world_forward(rail.sample(2.5), ForwardAxis::kNegZ), glm::dvec3(0.6, 0, -0.8), 1e-14);
-    CHECK_VEC3_NEAR(world_forward(rail.sample(7.5), ForwardAxis::kNegZ), glm::dvec3(-0.6, 0, 0.8), 1e-14);
+    CHECK_VEC3_NEAR(world_forward(rail.sample(2.5, SampleFields::kVelocities), ForwardAxis::kNegZ), glm::dvec3(0.6, 0, -0.8), 1e-14);
+    CHECK_VEC3_NEAR(world_forward(rail.sample(7.5, SampleFields::kVelocities), ForwardAxis::kNegZ), glm::dvec3(-0.6, 0, 0.8), 1e-14);
     // Looking straight up (aim parallel to up) falls back without NaN.
     r.orientation.target = {3, 10, -4};
     const BakedRail up_rail = make_rail(r, linear_path({{0, 0, 0}, {6, 0, -8}}));
-    const RailSample s = up_rail.sample(5.0);
+    const RailSample s = up_rail.sample(5.0, SampleFields::kVelocities);
     REQUIRE(sample_finite(s));
     CHECK_VEC3_NEAR(world_forward(s, ForwardAxis::kNegZ), glm::dvec3(0, 1, 0), 1e-14);
     CHECK(orthonormality_error(s.transform.rotation) <= 1e-14);
@@ -360,7 +360,7 @@ TEST_SUITE("RailOrientation") {
     const glm::dvec3 dir = unit3({10, 0, -10});
     const double line_length = std::sqrt(200.0);
     for (double t = -1.0; t <= 40.0; t += 0.37) {
-      const RailSample s = set.sample(0, t);
+      const RailSample s = set.sample(0, t, nullptr, SampleFields::kVelocities);
       // The subject's position, computed here: start + 0.5 (t - 1) along the line, clamped.
       const double d = std::fmin(std::fmax(0.5 * (t - 1.0), 0.0), line_length);
       const glm::dvec3 subject = glm::dvec3(-5, 2, 0) + d * dir;
@@ -368,8 +368,8 @@ TEST_SUITE("RailOrientation") {
     }
     // sample_all gives the same as sampling each rail.
     RailSample all[2];
-    set.sample_all(3.3, all, 2);
-    const RailSample one = set.sample(0, 3.3), two = set.sample(1, 3.3);
+    set.sample_all(3.3, all, 2, SampleFields::kVelocities);
+    const RailSample one = set.sample(0, 3.3, nullptr, SampleFields::kVelocities), two = set.sample(1, 3.3, nullptr, SampleFields::kVelocities);
     CHECK(std::memcmp(&all[0], &one, sizeof(RailSample)) == 0);
     CHECK(std::memcmp(&all[1], &two, sizeof(RailSample)) == 0);
   }
@@ -391,14 +391,14 @@ TEST_SUITE("RailOrientation") {
     r.orientation.rotations = keys;
     const BakedRail rail = make_rail(r, raw);  // keys timing: time = global parameter
     for (int i = 0; i < 5; ++i) {
-      const glm::dquat q = rail.sample(i).transform.rotation;
+      const glm::dquat q = rail.sample(i, SampleFields::kVelocities).transform.rotation;
       CHECK(quat_distance(q, keys[i]) <= 2e-16);
     }
     for (int i = 0; i < 4; ++i) {
       for (double u : {0.25, 0.5, 0.75, 0.999}) {
         CAPTURE(i);
         CAPTURE(u);
-        const glm::dquat q = rail.sample(i + u).transform.rotation;
+        const glm::dquat q = rail.sample(i + u, SampleFields::kVelocities).transform.rotation;
         CHECK(quat_distance(q, glm::slerp(keys[i], keys[i + 1], u)) <= 1e-13);
         // The short way: the angle from the key is u times the angle between the keys.
         const double full = quat_angle(keys[i], keys[i + 1]);
@@ -408,8 +408,8 @@ TEST_SUITE("RailOrientation") {
     // Unnormalized keys (within the 1e-3 the validator allows) are normalized.
     r.orientation.rotations[1] = keys[1] * 1.0005;
     const BakedRail scaled = make_rail(r, raw);
-    CHECK(std::fabs(quat_norm(scaled.sample(1.0).transform.rotation) - 1.0) <= 1e-15);
-    CHECK(quat_distance(scaled.sample(1.0).transform.rotation, keys[1]) <= 1e-15);
+    CHECK(std::fabs(quat_norm(scaled.sample(1.0, SampleFields::kVelocities).transform.rotation) - 1.0) <= 1e-15);
+    CHECK(quat_distance(scaled.sample(1.0, SampleFields::kVelocities).transform.rotation, keys[1]) <= 1e-15);
   }
 
   TEST_CASE("rotation keys, cubic: interpolates, C1 across knots where slerp is not") {
@@ -431,10 +431,10 @@ TEST_SUITE("RailOrientation") {
     const BakedRail cubic = make_rail(r, raw);
     r.orientation.interpolation = RotationInterpolation::kSlerp;
     const BakedRail slerp = make_rail(r, raw);
-    for (int i = 0; i < 6; ++i) CHECK(quat_distance(cubic.sample(i).transform.rotation, keys[i]) <= 2e-16);
+    for (int i = 0; i < 6; ++i) CHECK(quat_distance(cubic.sample(i, SampleFields::kVelocities).transform.rotation, keys[i]) <= 2e-16);
     auto omega = [](const BakedRail& rail, double t) {
       const double h = 1e-6;
-      return angular_velocity(rail.sample(t - h).transform.rotation, rail.sample(t + h).transform.rotation, 2 * h);
+      return angular_velocity(rail.sample(t - h, SampleFields::kVelocities).transform.rotation, rail.sample(t + h, SampleFields::kVelocities).transform.rotation, 2 * h);
     };
     double worst_cubic = 0.0, least_slerp = 1e9;
     for (int i = 1; i < 5; ++i) {
@@ -442,13 +442,13 @@ TEST_SUITE("RailOrientation") {
       worst_cubic = std::fmax(worst_cubic, len3(omega(cubic, i - e) - omega(cubic, i + e)));
       least_slerp = std::fmin(least_slerp, len3(omega(slerp, i - e) - omega(slerp, i + e)));
       // The sample's own angular velocity agrees with the difference just off the knot.
-      CHECK(len3(cubic.sample(i + 1e-3).angular_velocity - omega(cubic, i + 1e-3)) <= 1e-5 * (1 + len3(omega(cubic, i + 1e-3))));
+      CHECK(len3(cubic.sample(i + 1e-3, SampleFields::kVelocities).angular_velocity - omega(cubic, i + 1e-3)) <= 1e-5 * (1 + len3(omega(cubic, i + 1e-3))));
     }
     MESSAGE("cubic keys: worst angular-velocity jump across a knot ", worst_cubic, " (slerp: at least ", least_slerp, ")");
     CHECK(worst_cubic <= 1e-2);
     CHECK(least_slerp >= 0.1);
     // Neighbouring samples never jump (no long way round).
-    for (double t = 0.0; t < 5.0; t += 0.01) CHECK(quat_angle(cubic.sample(t).transform.rotation, cubic.sample(t + 0.01).transform.rotation) < 0.1);
+    for (double t = 0.0; t < 5.0; t += 0.01) CHECK(quat_angle(cubic.sample(t, SampleFields::kVelocities).transform.rotation, cubic.sample(t + 0.01, SampleFields::kVelocities).transform.rotation) < 0.1);
   }
 
   TEST_CASE("random rails: frames unit and orthonormal within 1e-12, forward along the tangent") {
@@ -474,7 +474,7 @@ TEST_SUITE("RailOrientation") {
       const BakedRail& rail = built.value();
       for (int k = 0; k <= 40; ++k) {
         const double t = -0.1 * rail.duration() + 1.2 * rail.duration() * k / 40;
-        const RailSample s = rail.sample(t);
+        const RailSample s = rail.sample(t, SampleFields::kVelocities);
         REQUIRE(sample_finite(s));
         worst = std::fmax(worst, orthonormality_error(s.transform.rotation));
         if (r.orientation.mode != OrientationMode::kLookAt) {

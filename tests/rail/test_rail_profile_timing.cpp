@@ -42,18 +42,18 @@ void check_motion(const BakedRail& rail, double v_max, double a_lat) {
   REQUIRE(T > 0.0);
   REQUIRE(std::isfinite(T));
   // At start + duration the rail is exactly at the path's end, and holds there (clamp).
-  const RailSample end = rail.sample(start + T);
+  const RailSample end = rail.sample(start + T, SampleFields::kVelocities);
   CHECK(end.distance == L);
   CHECK(end.transform.position == path.end_point());
-  CHECK(rail.sample(start + T + 5.0).transform.position == path.end_point());
-  CHECK(rail.sample(start).transform.position == path.start_point());
-  CHECK(rail.sample(start - 1.0).distance == 0.0);
+  CHECK(rail.sample(start + T + 5.0, SampleFields::kVelocities).transform.position == path.end_point());
+  CHECK(rail.sample(start, SampleFields::kVelocities).transform.position == path.start_point());
+  CHECK(rail.sample(start - 1.0, SampleFields::kVelocities).distance == 0.0);
   RailCursor cursor;
   const int n = 3000;
   double prev = 0.0, worst_speed = 0.0, worst_lateral = 0.0;
   for (int k = 1; k <= n; ++k) {
     const double t = start + T * k / n;
-    const RailSample s = rail.sample(t, &cursor);
+    const RailSample s = rail.sample(t, &cursor, nullptr, SampleFields::kVelocities);
     const double h = T / n;
     CHECK(s.distance >= prev);
     CHECK((s.distance - prev) / h <= v_max * (1.0 + 1e-9) + 1e-12 * L / h);
@@ -87,7 +87,7 @@ TEST_CASE("profile timing: trapezoid rail reaches the end at its duration within
   CHECK(rail.timing_mode() == TimingMode::kProfile);
   check_motion(rail, 3.0, 0.0);
   // Mid-cruise the velocity is max_speed along the tangent.
-  const RailSample mid = rail.sample(2.0 + 0.5 * rail.duration());
+  const RailSample mid = rail.sample(2.0 + 0.5 * rail.duration(), SampleFields::kVelocities);
   CHECK(len3(mid.velocity) == doctest::Approx(3.0).epsilon(1e-12));
 }
 
@@ -105,8 +105,8 @@ TEST_CASE("profile timing: S-curve rail with max_jerk") {
   // Acceleration continuous: the sampled speed's second difference stays within the jerk limit.
   const double h = 1e-2;
   for (double t = h; t + h < rail.duration(); t += 0.1) {
-    const double a0 = (len3(rail.sample(t + h).velocity) - len3(rail.sample(t).velocity)) / h;
-    const double a1 = (len3(rail.sample(t).velocity) - len3(rail.sample(t - h).velocity)) / h;
+    const double a0 = (len3(rail.sample(t + h, SampleFields::kVelocities).velocity) - len3(rail.sample(t, SampleFields::kVelocities).velocity)) / h;
+    const double a1 = (len3(rail.sample(t, SampleFields::kVelocities).velocity) - len3(rail.sample(t - h, SampleFields::kVelocities).velocity)) / h;
     CHECK(std::fabs(a0) <= 1.5 * (1.0 + 1e-6));
     CHECK(std::fabs(a0 - a1) <= 0.75 * h * (1.0 + 1e-6) + 1e-9);
   }
@@ -138,10 +138,10 @@ TEST_CASE("profile timing: loop and ping-pong wrap over the profile's duration")
   const BakedRail pong = make_rail(r, raw);
   const double T = loop.duration();
   for (double t : {0.1, 1.0, 0.37 * T, 0.9 * T}) {
-    CHECK(loop.sample(t + T).distance == doctest::Approx(loop.sample(t).distance).epsilon(1e-9));
-    CHECK(loop.sample(t + 3.0 * T).transform.position.x == doctest::Approx(loop.sample(t).transform.position.x).epsilon(1e-9));
+    CHECK(loop.sample(t + T, SampleFields::kVelocities).distance == doctest::Approx(loop.sample(t, SampleFields::kVelocities).distance).epsilon(1e-9));
+    CHECK(loop.sample(t + 3.0 * T, SampleFields::kVelocities).transform.position.x == doctest::Approx(loop.sample(t, SampleFields::kVelocities).transform.position.x).epsilon(1e-9));
     // Ping-pong's way back retraces the way out.
-    CHECK(pong.sample(2.0 * T - t).distance == doctest::Approx(pong.sample(t).distance).epsilon(1e-9));
+    CHECK(pong.sample(2.0 * T - t, SampleFields::kVelocities).distance == doctest::Approx(pong.sample(t, SampleFields::kVelocities).distance).epsilon(1e-9));
   }
 }
 
@@ -192,7 +192,7 @@ TEST_CASE("profile timing: a zero-length path has duration 0 and holds its start
     r.timing.max_jerk = 1.0;
     const BakedRail rail = make_rail(r, still);
     CHECK(rail.duration() == 0.0);
-    CHECK(rail.sample(0.5).transform.position == glm::dvec3(1, 2, 3));
-    CHECK(len3(rail.sample(0.5).velocity) == 0.0);
+    CHECK(rail.sample(0.5, SampleFields::kVelocities).transform.position == glm::dvec3(1, 2, 3));
+    CHECK(len3(rail.sample(0.5, SampleFields::kVelocities).velocity) == 0.0);
   }
 }

@@ -162,7 +162,7 @@ TEST_CASE("rails built on a shared path sample as rails baked alone, and within 
       const RotationMinimizingFrames own(path, rails[i].orientation.up);  // the pre-sharing bake
       for (int q = 0; q <= 40; ++q) {
         const double t = shared.duration() * q / 40.0;
-        const RailSample a = shared.sample(t), b = alone->sample(t);
+        const RailSample a = shared.sample(t, SampleFields::kVelocities), b = alone->sample(t, SampleFields::kVelocities);
         CHECK(a.transform.rotation == b.transform.rotation);
         CHECK(a.transform.position == b.transform.position);
         if (rails[i].orientation.mode == OrientationMode::kKeys) continue;  // no frames: equal above
@@ -206,7 +206,7 @@ TEST_CASE("where up is parallel to the direction, tangent and look-at rails take
       const RotationMinimizingFrames own(*path, up);
       int fallbacks = 0;
       for (int q = 0; q <= 20; ++q) {
-        const RailSample s = baked->sample(q * 0.1);
+        const RailSample s = baked->sample(q * 0.1, SampleFields::kVelocities);
         const SegmentLocation at = path->locate_distance(s.distance);
         const glm::dvec3 position = path->position(at), tangent = path->unit_tangent(at);
         const glm::dquat expected = pre_sharing_rotation(rail.orientation, own, at, s.distance, position, tangent);
@@ -296,7 +296,7 @@ TEST_CASE("building a selection builds the rails asked for and what they follow 
   for (int q = -5; q <= 60; ++q) {
     const double t = q * 0.1;
     for (std::size_t k = 0; k < 3; ++k) {
-      const RailSample a = some->sample(k, t), b = full->sample(expected_files[k], t);
+      const RailSample a = some->sample(k, t, nullptr, SampleFields::kVelocities), b = full->sample(expected_files[k], t, nullptr, SampleFields::kVelocities);
       CHECK(a.transform.position == b.transform.position);
       CHECK(a.transform.rotation == b.transform.rotation);
       CHECK(a.angular_velocity == b.angular_velocity);
@@ -332,7 +332,7 @@ TEST_CASE("Threads building and sampling rails on one shared path and frame tabl
     for (std::size_t i = first; i < rails.size(); i += step) {
       Result<BakedRail> rail = build_rail(rails[i], path, table);
       if (!rail.ok()) return;
-      for (int q = 0; q < 50; ++q) (*out)[i * 50 + static_cast<std::size_t>(q)] = rail->sample(q * 0.1).transform.rotation;
+      for (int q = 0; q < 50; ++q) (*out)[i * 50 + static_cast<std::size_t>(q)] = rail->sample(q * 0.1, SampleFields::kVelocities).transform.rotation;
     }
   };
   std::vector<glm::dquat> alone(rails.size() * 50), threaded(rails.size() * 50);

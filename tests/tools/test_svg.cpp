@@ -250,7 +250,7 @@ TEST_SUITE("Svg") {
       const BakedRail& rail = set->rails()[0];
       const int n = svg_auto_frame_count(rail.duration());
       const int k = n / 2 - 1;
-      const RailSample s = set->sample(0, rail.start_time() + rail.duration() * k / (n - 1));
+      const RailSample s = set->sample(0, rail.start_time() + rail.duration() * k / (n - 1), nullptr, SampleFields::kVelocities);
       const glm::dvec3 p = s.transform.position;
       const glm::dvec3 end = p + o.frame_axis_length * (s.transform.rotation * forward_axis_vector(ForwardAxis::kPosX));
       const XmlElement& line = *forward_lines[0][static_cast<std::size_t>(k)];
@@ -272,7 +272,7 @@ TEST_SUITE("Svg") {
       const BakedRail& rail = set->rails()[r];
       for (int k = 0; k < o.speed_pieces; ++k) {
         const double t = rail.start_time() + rail.duration() * (k + 0.5) / o.speed_pieces;
-        const double v = glm::length(set->sample(r, t).velocity);
+        const double v = glm::length(set->sample(r, t, nullptr, SampleFields::kVelocities).velocity);
         const std::size_t at = r * static_cast<std::size_t>(o.speed_pieces) + static_cast<std::size_t>(k);
         if (v > fastest) fastest = v, fastest_at = at;
         if (v < slowest) slowest = v, slowest_at = at;

@@ -52,7 +52,7 @@ void sample_speed(const RailSet& set, std::size_t index, double start, double du
   for (int k = 0; k <= m; ++k)
     info->speed_points.push_back(set.sample(index, start + duration * k / m).transform.position);
   for (int k = 0; k < m; ++k) {
-    const double v = glm::length(set.sample(index, start + duration * (k + 0.5) / m).velocity);
+    const double v = glm::length(set.sample(index, start + duration * (k + 0.5) / m, nullptr, SampleFields::kVelocity).velocity);
     const double speed = std::isfinite(v) ? v : 0.0;
     info->speeds.push_back(speed);
     samples->min_speed = std::min(samples->min_speed, speed);

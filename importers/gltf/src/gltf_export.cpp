@@ -198,7 +198,9 @@ class RailExport {
     double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
     at = std::min(std::max(at, start_), end_);
     if (!clamp_ && at >= end_ && rail.duration() > 0.0) at = std::nextafter(end_, -INFINITY);
-    return source_.set ? source_.set->sample(source_.index, at) : rail.sample(at);
+    // Sampled translation keys are cubic splines whose tangents are the rail's velocity.
+    return source_.set ? source_.set->sample(source_.index, at, nullptr, SampleFields::kVelocity)
+                       : rail.sample(at, SampleFields::kVelocity);
   }
 
   /// Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,

@@ -43,6 +43,29 @@ glm::dvec3 segment_direction(const BezierSegment& s, double u) {
   return glm::dvec3(0.0);
 }
 
+// |v|_1 = |x| + |y| + |z| >= |v|: a bound of a difference's length without a square root.
+double l1_norm(const glm::dvec3& v) { return std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z); }
+
+// segment_direction's first branch where it is sure to be taken, without measuring the control
+// polygon: when |d1| exceeds twice the threshold computed from L1 bounds of the polygon's sides
+// (each >= the side's length), it exceeds segment_direction's own threshold 1e-12 * extent too,
+// so the result is bit for bit segment_direction's. False where that is not sure (then call it).
+bool clear_direction(const BezierSegment& s, double u, glm::dvec3* out) {
+  const glm::dvec3 q0 = s.p[1] - s.p[0];
+  const glm::dvec3 q1 = s.p[2] - s.p[1];
+  const glm::dvec3 q2 = s.p[3] - s.p[2];
+  const double bound = std::max({l1_norm(q0), l1_norm(q1), l1_norm(q2), l1_norm(s.p[3] - s.p[0])});
+  // Below 1e-290 the threshold's product could underflow where segment_direction's does not.
+  if (!(bound >= 1e-290 && bound <= 1e290)) return false;
+  const double v = 1.0 - u;
+  // evaluate_derivatives' d1, written the same way so it rounds the same.
+  const glm::dvec3 d1 = 3.0 * (v * v * q0 + 2.0 * v * u * q1 + u * u * q2);
+  const double length = norm(d1);
+  if (!(length > 2e-12 * bound)) return false;
+  *out = detail::safe_unit(d1, length);
+  return true;
+}
+
 }  // namespace
 
 glm::dvec3 BakedPath::start_point() const noexcept {
@@ -130,7 +153,9 @@ double BakedPath::distance_of(SegmentLocation at) const noexcept {
 glm::dvec3 BakedPath::unit_tangent(SegmentLocation at) const noexcept {
   const std::size_t n = arc_.segment_count();
   if (n == 0 || kind_ == PathKind::kStep) return glm::dvec3(0.0);
-  glm::dvec3 t = segment_direction(arc_.segment(at.segment), at.u);
+  glm::dvec3 t;
+  if (clear_direction(arc_.segment(at.segment), at.u, &t)) return t;
+  t = segment_direction(arc_.segment(at.segment), at.u);
   if (t != glm::dvec3(0.0)) return t;
   // A segment that does not move: borrow the direction from the nearest segment that does, ahead
   // first (wrapping on a closed path), then behind.
@@ -179,6 +204,12 @@ glm::dvec3 BakedPath::position(SegmentLocation at) const noexcept {
     return arc_.segment(at.segment).p[0];
   }
   return evaluate(arc_.segment(at.segment), at.u);
+}
+
+void BakedPath::positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept {
+  DistanceCursor cursor;
+  for (std::size_t k = 0; k < count; ++k)
+    out[k] = position(locate_distance(first + static_cast<double>(k) * step, &cursor));
 }
 
 SegmentDerivatives BakedPath::derivatives(SegmentLocation at) const noexcept {

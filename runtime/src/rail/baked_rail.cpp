@@ -338,8 +338,19 @@ glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::
   return (4.0 * v1 - v2) / (2.0 * side * h * d);
 }
 
+void BakedRail::fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept {
+  s->distance = p.distance;
+  s->transform.position = p.position;
+  s->transform.rotation = orientation(p, target);
+  const detail::RailExtras& x = extras();
+  if (has_scale_) s->transform.scale = x.keys().scale.value(p.distance);
+  s->yfov = has_yfov_keys_ ? x.keys().yfov.value(p.distance) : x.yfov_value;
+  s->znear = x.znear;
+  s->zfar = x.zfar;
+}
+
 RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
-                                  const BakedRail* target_rail) const noexcept {
+                                  const BakedRail* target_rail, SampleFields fields) const noexcept {
   const Motion m = motion(time);
   const Placement p = place(m, cursor);
   glm::dvec3 rail_target(0.0);
@@ -349,25 +360,65 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   }
   RailSample s;
   s.time = time;
-  s.distance = p.distance;
-  s.transform.position = p.position;
-  s.transform.rotation = orientation(p, target);
-  const detail::RailExtras& x = extras();
-  if (has_scale_) s.transform.scale = x.keys().scale.value(p.distance);
-  s.yfov = has_yfov_keys_ ? x.keys().yfov.value(p.distance) : x.yfov_value;
-  s.znear = x.znear;
-  s.zfar = x.zfar;
-  if (timing_mode_ == TimingMode::kKeys) {
-    if (m.moving) s.velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
-  } else {
-    s.velocity = p.tangent * p.speed;
+  fill_pose(p, target, &s);
+  if (has_fields(fields, SampleFields::kVelocity)) {
+    if (timing_mode_ == TimingMode::kKeys) {
+      if (m.moving) s.velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
+    } else {
+      s.velocity = p.tangent * p.speed;
+    }
   }
-  if (std::isfinite(time)) s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
+  if (has_fields(fields, SampleFields::kAngularVelocity) && std::isfinite(time))
+    s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
   return s;
 }
 
-RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
-  return sample_impl(time, cursor, target_position, nullptr);
+RailSample BakedRail::sample(double time, RailCursor* cursor, const glm::dvec3* target_position,
+                             SampleFields fields) const noexcept {
+  return sample_impl(time, cursor, target_position, nullptr, fields);
+}
+
+Transform BakedRail::transform_at(double time, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
+  const Placement p = place(motion(time), cursor);
+  Transform t;
+  t.position = p.position;
+  t.rotation = orientation(p, target_position);
+  if (has_scale_) t.scale = extras().keys().scale.value(p.distance);
+  return t;
+}
+
+TransformF BakedRail::transform_at_f(double time, const glm::dvec3& origin, RailCursor* cursor,
+                                     const glm::dvec3* target_position) const noexcept {
+  return transform_at(time, cursor, target_position).to_float(origin);
+}
+
+BakedRail::Placement BakedRail::place_at_distance(double distance, RailCursor* cursor) const noexcept {
+  Placement p;
+  const BakedPath& on = path();
+  const double L = on.length();
+  // A closed path wraps (the location does); the distance reported is the wrapped one, in [0, L].
+  if (std::isnan(distance)) distance = 0.0;
+  if (on.closed() && L > 0.0 && std::isfinite(distance)) {
+    const double r = distance - L * std::floor(distance / L);
+    distance = r >= 0.0 && r < L ? r : 0.0;
+  }
+  p.distance = std::clamp(distance, 0.0, L);
+  p.at = cursor ? on.locate_distance(p.distance, &cursor->distance) : on.locate_distance(p.distance);
+  p.position = on.position(p.at);
+  p.tangent = on.unit_tangent(p.at);
+  return p;
+}
+
+RailSample BakedRail::sample_at_distance(double distance, RailCursor* cursor,
+                                         const glm::dvec3* target_position) const noexcept {
+  RailSample s;
+  s.time = 0.0;
+  fill_pose(place_at_distance(distance, cursor), target_position, &s);
+  return s;
+}
+
+RailSample BakedRail::sample_at_ratio(double ratio, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
+  return sample_at_distance(ratio * path().length(), cursor, target_position);
 }
 
 glm::dvec3 BakedRail::position_at(double time) const noexcept { return place(motion(time), nullptr).position; }

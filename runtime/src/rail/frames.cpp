@@ -463,17 +463,50 @@ glm::dvec3 local_up_vector(ForwardAxis axis) noexcept {
   return axis == ForwardAxis::kNegY || axis == ForwardAxis::kPosY ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
 }
 
-glm::dquat frame_rotation(const glm::dvec3& forward, const glm::dvec3& up, ForwardAxis axis) noexcept {
-  const glm::dvec3 lf = forward_axis_vector(axis), lu = local_up_vector(axis), ls = cross(lf, lu);
-  const glm::dvec3 wf = forward, wu = up, ws = cross(forward, up);
-  // R maps lf -> wf, lu -> wu, ls -> ws: R = W L^T with L, W the matrices of those columns.
-  glm::dmat3 world(wf, wu, ws), local(lf, lu, ls);
-  const glm::dmat3 r = world * glm::transpose(local);
+namespace {
+
+struct Axes {
+  double f[3], u[3], s[3];
+};
+
+constexpr Axes local_axes(double fx, double fy, double fz, double ux, double uy, double uz) {
+  // s = cross(f, u), component by component as detail::cross rounds (signed zeros included).
+  return Axes{{fx, fy, fz}, {ux, uy, uz}, {fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux}};
+}
+
+// R = W L^T for one local frame L known at compile time: the same products and sums as the
+// matrix product (so the same signed zeros), with the multiplications by the constants 1 and -1
+// folded by the compiler. Then glm::quat_cast, normalized, w >= 0.
+template <int kAxis>
+glm::dquat frame_rotation_for(const glm::dvec3& wf, const glm::dvec3& wu) noexcept {
+  constexpr Axes kLocal[6] = {local_axes(0, 0, -1, 0, 1, 0), local_axes(0, 0, 1, 0, 1, 0),
+                              local_axes(-1, 0, 0, 0, 1, 0), local_axes(1, 0, 0, 0, 1, 0),
+                              local_axes(0, -1, 0, 0, 0, 1), local_axes(0, 1, 0, 0, 0, 1)};
+  constexpr Axes l = kLocal[kAxis];
+  const glm::dvec3 ws = cross(wf, wu);
+  glm::dmat3 r;
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) r[c][row] = wf[row] * l.f[c] + wu[row] * l.u[c] + ws[row] * l.s[c];
   glm::dquat q = glm::quat_cast(r);
   const double length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   q = length > 0.0 ? q / length : glm::dquat(1, 0, 0, 0);
   if (q.w < 0.0) q = -q;
   return q;
+}
+
+}  // namespace
+
+glm::dquat frame_rotation(const glm::dvec3& forward, const glm::dvec3& up, ForwardAxis axis) noexcept {
+  // The local frames in ForwardAxis order (kNegZ, kPosZ, kNegX, kPosX: up +Y; kNegY, kPosY: up +Z).
+  switch (axis) {
+    case ForwardAxis::kNegZ: return frame_rotation_for<0>(forward, up);
+    case ForwardAxis::kPosZ: return frame_rotation_for<1>(forward, up);
+    case ForwardAxis::kNegX: return frame_rotation_for<2>(forward, up);
+    case ForwardAxis::kPosX: return frame_rotation_for<3>(forward, up);
+    case ForwardAxis::kNegY: return frame_rotation_for<4>(forward, up);
+    case ForwardAxis::kPosY: return frame_rotation_for<5>(forward, up);
+  }
+  return frame_rotation_for<0>(forward, up);
 }
 
 }  // namespace pathrail

@@ -17,6 +17,8 @@ static_assert(sizeof(glm::dquat) == 4 * sizeof(double), "pathrail needs a packed
 static_assert(offsetof(glm::dquat, x) == 0 && offsetof(glm::dquat, w) == 3 * sizeof(double),
               "pathrail needs glm quaternions stored x, y, z, w (no GLM_FORCE_QUAT_DATA_WXYZ)");
 
+struct TransformF;
+
 /// A rigid transform with scale: p_world = position + rotation * (scale * p_local).
 /// Defaults to the identity (a default-constructed glm::dquat is not the identity).
 struct Transform {
@@ -29,6 +31,20 @@ struct Transform {
   /// The same in float; position is rounded last (for precision far from the origin, subtract the
   /// camera origin in double first and pass the offset).
   glm::mat4 to_mat4f(const glm::dvec3& origin = glm::dvec3(0.0)) const noexcept;
+  /// The transform in float, as engines store it: position - origin (in double, then rounded),
+  /// rotation and scale rounded.
+  TransformF to_float(const glm::dvec3& origin = glm::dvec3(0.0)) const noexcept;
+};
+
+/// A transform in float (40 bytes), what an engine's scene graph holds; position relative to the
+/// origin it was made for (Transform::to_float).
+struct TransformF {
+  glm::vec3 position{0.0f};
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // w, x, y, z
+  glm::vec3 scale{1.0f};
+
+  /// The column-major 4x4 matrix T * R * S.
+  glm::mat4 to_mat4() const noexcept;
 };
 
 }  // namespace pathrail

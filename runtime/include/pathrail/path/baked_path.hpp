@@ -98,6 +98,10 @@ class BakedPath {
 
   /// Position at a location (a step path gives the key being held; its final key at the very end).
   glm::dvec3 position(SegmentLocation at) const noexcept;
+  /// Positions at `count` evenly spaced distances first + k * step, k = 0 .. count-1 (the batch form
+  /// of uniform-speed sampling): out[k] = position(locate_distance(first + k * step, &cursor)) with
+  /// one cursor through the batch, bit for bit. No allocation.
+  void positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept;
   /// Position and derivatives with respect to u of that segment (zero derivatives for a step path).
   SegmentDerivatives derivatives(SegmentLocation at) const noexcept;
 

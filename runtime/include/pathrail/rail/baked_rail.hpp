@@ -35,9 +35,27 @@ struct RailSample {
   double distance = 0.0;  ///< Position on the path after wrapping, in [0, length].
   Transform transform;    ///< Position, rotation (local forward axis along travel), scale.
   double yfov = 0.8, znear = 0.1, zfar = 1000.0;  ///< Camera values (meaningful when has_camera()).
-  glm::dvec3 velocity{0.0};          ///< World units per second (zero while clamped or static).
-  glm::dvec3 angular_velocity{0.0};  ///< Radians per second, world axis times rate.
+  glm::dvec3 velocity{0.0};          ///< World units per second (zero while clamped or static; only
+                                     ///< computed when asked for: SampleFields::kVelocity).
+  glm::dvec3 angular_velocity{0.0};  ///< Radians per second, world axis times rate (only computed
+                                     ///< when asked for: SampleFields::kAngularVelocity).
 };
+
+/// What a sample computes besides its distance, transform and camera values. Velocities are opt-in:
+/// the angular velocity alone costs more than all the rest of a sample.
+enum class SampleFields : std::uint8_t {
+  kTransform = 0,        ///< distance, position, rotation, scale, camera values (the default)
+  kVelocity = 1,         ///< and the linear velocity
+  kAngularVelocity = 2,  ///< and the angular velocity
+  kVelocities = 3,       ///< and both
+};
+constexpr SampleFields operator|(SampleFields a, SampleFields b) noexcept {
+  return static_cast<SampleFields>(static_cast<std::uint8_t>(a) | static_cast<std::uint8_t>(b));
+}
+/// Whether `fields` asks for every field of `wanted`.
+constexpr bool has_fields(SampleFields fields, SampleFields wanted) noexcept {
+  return (static_cast<std::uint8_t>(fields) & static_cast<std::uint8_t>(wanted)) == static_cast<std::uint8_t>(wanted);
+}
 
 /// Caller-held state that makes frame-to-frame sampling O(1). One per camera and thread.
 struct RailCursor {
@@ -107,11 +125,32 @@ class BakedRail {
   /// Samples at `time`. `target_position` is where a look-at rail with a target_rail looks (pass
   /// the target rail's position at the same time); the angular velocity then treats that point as
   /// still. RailSet::sample follows the target rail instead, its motion included. Never allocates.
+  /// `fields` says which velocities to compute (none by default; those not asked for stay zero).
   /// Velocities are zero outside the motion of a clamp rail and at a NaN or infinite time. The
   /// angular velocity is a central difference of the rotation over +-1e-4 max(1, T) of motion time,
   /// one-sided (second order) where that would cross a wrap seam or an end (from the side the
   /// sample is on: a loop at the start, ping-pong at T arriving).
-  RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr) const noexcept;
+  RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr,
+                    SampleFields fields = SampleFields::kTransform) const noexcept;
+  /// The same with the fields first: sample(time, cursor, nullptr, fields).
+  RailSample sample(double time, SampleFields fields, RailCursor* cursor = nullptr) const noexcept {
+    return sample(time, cursor, nullptr, fields);
+  }
+  /// The transform alone (what sample() gives as .transform), without the rest of a RailSample.
+  Transform transform_at(double time, RailCursor* cursor = nullptr,
+                         const glm::dvec3* target_position = nullptr) const noexcept;
+  /// The transform in float, its position relative to `origin` (subtracted in double first, so
+  /// that a large world keeps its precision near the camera).
+  TransformF transform_at_f(double time, const glm::dvec3& origin = glm::dvec3(0.0), RailCursor* cursor = nullptr,
+                            const glm::dvec3* target_position = nullptr) const noexcept;
+  /// Samples at a distance along the path (world units) instead of a time, as engines ask for a
+  /// transform at a distance: the placement, orientation and key channels there, with `time` and
+  /// the velocities 0 (no timing is involved). Open paths clamp to [0, L], closed paths wrap.
+  RailSample sample_at_distance(double distance, RailCursor* cursor = nullptr,
+                                const glm::dvec3* target_position = nullptr) const noexcept;
+  /// The same at a ratio of the length in [0, 1] (ratio * L).
+  RailSample sample_at_ratio(double ratio, RailCursor* cursor = nullptr,
+                             const glm::dvec3* target_position = nullptr) const noexcept;
 
   /// Position only (what a target rail provides to the rail that looks at it).
   glm::dvec3 position_at(double time) const noexcept;
@@ -134,9 +173,13 @@ class BakedRail {
   Motion motion(double time) const noexcept;
   double follow_travel(double time) const noexcept;  // travel() of a kFollow rail
   Placement place(const Motion& m, RailCursor* cursor) const noexcept;
+  Placement place_at_distance(double distance, RailCursor* cursor) const noexcept;
+  // The transform and camera values of a placement (the part of a sample every field set has).
+  void fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
-  RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
+  RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail,
+                         SampleFields fields) const noexcept;
 
   static const std::shared_ptr<const BakedPath>& empty_path() noexcept;
   const detail::RailExtras& extras() const noexcept;  // *extras_, or the defaults when null

@@ -25,10 +25,15 @@ class RailSet {
   const std::vector<std::shared_ptr<const BakedPath>>& paths() const noexcept { return paths_; }
   /// Index (in rails()) of the first rail with this name, or -1.
   int find(const std::string& name) const noexcept;
-  /// Samples rail `index` at `time`, giving a look-at rail its target rail's position.
-  RailSample sample(std::size_t index, double time, RailCursor* cursor = nullptr) const noexcept;
+  /// Samples rail `index` at `time`, giving a look-at rail its target rail's position (and, when
+  /// the angular velocity is asked for, the target's motion).
+  RailSample sample(std::size_t index, double time, RailCursor* cursor = nullptr,
+                    SampleFields fields = SampleFields::kTransform) const noexcept;
+  /// The transform of rail `index` at `time`, as sample(index, time).transform.
+  Transform transform_at(std::size_t index, double time, RailCursor* cursor = nullptr) const noexcept;
   /// Samples every rail at one time into `out` (size() == rails().size()).
-  void sample_all(double time, RailSample* out, std::size_t out_size) const noexcept;
+  void sample_all(double time, RailSample* out, std::size_t out_size,
+                  SampleFields fields = SampleFields::kTransform) const noexcept;
 
  private:
   friend class RailBuilderAccess;
