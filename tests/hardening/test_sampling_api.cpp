@@ -29,6 +29,15 @@ bool same_transform(const TransformF& a, const TransformF& b) {
   return same_bits(a.position, b.position) && same_bits(a.rotation, b.rotation) && same_bits(a.scale, b.scale);
 }
 
+// The rotation vector of b a^-1 over dt (world axis times rate).
+glm::dvec3 rotation_rate(const glm::dquat& a, const glm::dquat& b, double dt) {
+  glm::dquat d = glm::normalize(b * glm::conjugate(a));
+  if (d.w < 0.0) d = -d;
+  const double s = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  const double angle = 2.0 * std::atan2(s, d.w);
+  return s > 0.0 ? glm::dvec3(d.x, d.y, d.z) * (angle / s / dt) : glm::dvec3(0.0);
+}
+
 constexpr std::size_t kFrames = 40;  // frames per rail (of the golden table's 160)
 
 const std::vector<GoldenSet>& sets() {
@@ -63,6 +72,43 @@ TEST_SUITE("SamplingApi") {
         }
       }
     }
+  }
+
+  TEST_CASE("the closed-form angular velocity matches a finite difference of the rotations") {
+    // Every rmf, tangent and look-at rail of the table (roll keys, loops with a closing twist, a
+    // look-at target rail), at times inside the motion; skipped where the rate jumps (a knot of a
+    // path that is only C1 there, a wrap, the ends), which the two one-sided differences reveal.
+    double worst = 0.0;
+    std::size_t compared = 0, skipped = 0;
+    for (const GoldenSet& g : sets()) {
+      for (std::size_t r = 0; r < g.set.rails().size(); ++r) {
+        const BakedRail& rail = g.set.rails()[r];
+        const OrientationMode mode = rail.orientation_mode();
+        if (mode == OrientationMode::kKeys || !(rail.duration() > 0.0)) continue;
+        const double h = 1e-6 * std::max(1.0, rail.duration());
+        for (std::size_t k = 1; k < 60; ++k) {
+          const double t = rail.start_time() + rail.duration() * static_cast<double>(k) / 60.0;
+          const RailSample s = g.set.sample(r, t, nullptr, SampleFields::kAngularVelocity);
+          const glm::dquat a = g.set.sample(r, t - h).transform.rotation, b = g.set.sample(r, t + h).transform.rotation;
+          const glm::dvec3 central = rotation_rate(a, b, 2 * h);
+          const glm::dvec3 before = rotation_rate(a, s.transform.rotation, h);
+          const glm::dvec3 after = rotation_rate(s.transform.rotation, b, h);
+          const double scale = 1.0 + glm::length(central);
+          if (glm::length(after - before) > 1e-4 * scale) {
+            ++skipped;
+            continue;
+          }
+          ++compared;
+          const double error = glm::length(s.angular_velocity - central) / scale;
+          worst = std::max(worst, error);
+          INFO(g.label, " rail ", r, " t = ", t);
+          CHECK(error <= 2e-4);  // worst 1.1e-4: a profile timing's speed kinks blur the difference
+        }
+      }
+    }
+    MESSAGE("closed-form angular velocity vs central difference: ", compared, " samples, worst relative ", worst,
+            " (", skipped, " at jumps skipped)");
+    CHECK(compared > 10 * skipped);
   }
 
   TEST_CASE("transform_at and transform_at_f are the sample's transform, bit for bit") {

@@ -340,7 +340,9 @@ TEST_SUITE("RailChannels") {
       r.roll = {{0.0, 0.0}, {10.0, 0.7}};
       const BakedRail rail = make_rail(r, helix_path());
       const double T = rail.duration();
-      for (double t : {0.3, 1.7, 10.0, 0.5 * T, T - 0.01}) {
+      // Not at a knot (0.5 T is one): the helix's curvature jumps there, and so does the angular
+      // velocity, and 2T - t can round to the other side of it.
+      for (double t : {0.3, 1.7, 10.0, 0.5 * T + 0.013, T - 0.01}) {
         const RailSample a = rail.sample(t, SampleFields::kVelocities), b = rail.sample(2 * T - t, SampleFields::kVelocities);
         CHECK(quat_distance(a.transform.rotation, b.transform.rotation) <= 1e-12);
         CHECK_VEC3_NEAR(a.transform.position, b.transform.position, 1e-12);
@@ -360,6 +362,11 @@ TEST_SUITE("RailChannels") {
         const glm::dvec3 v = (b.transform.position - a.transform.position) / (2 * h);
         const glm::dvec3 w = angular_velocity(a.transform.rotation, b.transform.rotation, 2 * h);
         worst_v = std::fmax(worst_v, len3(s.velocity - v) / (1.0 + len3(v)));
+        // Where the rate jumps (a knot of a path that is only C1 there: the helix's curvature
+        // jumps by 1e-3) the central difference averages the two sides: not a reference there.
+        const glm::dvec3 w_before = angular_velocity(a.transform.rotation, s.transform.rotation, h);
+        const glm::dvec3 w_after = angular_velocity(s.transform.rotation, b.transform.rotation, h);
+        if (len3(w_after - w_before) > 1e-4 * (1.0 + len3(w))) continue;
         worst_w = std::fmax(worst_w, len3(s.angular_velocity - w) / (1.0 + len3(w)));
       }
       return std::make_pair(worst_v, worst_w);

@@ -223,11 +223,11 @@ TEST_SUITE("RailContracts") {
       std::uint64_t hash;
     };
     const Golden golden[] = {
-        {"rmf", 0xf1c4c3ffdc2d7143ull},
-        {"rmf-loop", 0xb98d4ce4fc1ad7bcull},
-        {"tangent", 0x8fdb974f4f319d04ull},
-        {"look-at", 0xb17c6018e1fd07caull},
-        {"look-at-rail", 0x5d20f3e94c70ace5ull},
+        {"rmf", 0xed2b561a15096104ull},
+        {"rmf-loop", 0x5505309578ebbde0ull},
+        {"tangent", 0x8e9f5aaac2ea50faull},
+        {"look-at", 0x6c3ef191f2bfa8ecull},
+        {"look-at-rail", 0x0e18c889e617855full},
         {"keys", 0x9b8900b967032b96ull},
         {"keys-cubic", 0xc3b0a21c7a567e8dull},
     };

@@ -10,6 +10,14 @@
 
 #include <glm/vec3.hpp>
 
+// Inlines a small function on a sampling path whatever the compiler's size heuristics decide (a
+// call there costs as much as the arithmetic it saves).
+#if defined(__GNUC__) || defined(__clang__)
+#define PATHRAIL_HOT_INLINE __attribute__((always_inline)) inline
+#else
+#define PATHRAIL_HOT_INLINE inline
+#endif
+
 namespace pathrail::detail {
 
 inline double dot(const glm::dvec3& a, const glm::dvec3& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }

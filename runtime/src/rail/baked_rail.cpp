@@ -165,7 +165,7 @@ CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std:
   return crossed_travel(travel(t0), travel(t1), out, capacity);
 }
 
-BakedRail::Motion BakedRail::motion(double time) const noexcept {
+PATHRAIL_HOT_INLINE BakedRail::Motion BakedRail::motion(double time) const noexcept {
   Motion m;
   m.tau = wrap_time(time, &m.direction);
   // Moving only inside the motion's span (a clamped rail before its start or after its end holds),
@@ -176,7 +176,7 @@ BakedRail::Motion BakedRail::motion(double time) const noexcept {
   return m;
 }
 
-BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
+PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
   const double tau = m.tau;
   Placement p;
   const double L = path().length();
@@ -232,7 +232,7 @@ BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const
   return p;
 }
 
-glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
+PATHRAIL_HOT_INLINE glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
   const ForwardAxis axis = forward_;
   const detail::RailExtras& x = extras();
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
@@ -338,7 +338,7 @@ glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::
   return (4.0 * v1 - v2) / (2.0 * side * h * d);
 }
 
-void BakedRail::fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept {
+PATHRAIL_HOT_INLINE void BakedRail::fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept {
   s->distance = p.distance;
   s->transform.position = p.position;
   s->transform.rotation = orientation(p, target);
@@ -347,6 +347,69 @@ void BakedRail::fill_pose(const Placement& p, const glm::dvec3* target, RailSamp
   s->yfov = has_yfov_keys_ ? x.keys().yfov.value(p.distance) : x.yfov_value;
   s->znear = x.znear;
   s->zfar = x.zfar;
+}
+
+namespace {
+
+// d/dtime of u = w / |w| with w = up - (up . f) f, f a unit direction turning at fdot: the up frame
+// of tangent and look-at rails. Then its turn about f, (du/dtime) . (f x u).
+double up_turn_rate(const glm::dvec3& f, const glm::dvec3& fdot, const glm::dvec3& up) noexcept {
+  const glm::dvec3 w = up - detail::dot(up, f) * f;
+  const double length = norm(w);
+  const glm::dvec3 u = w / length;
+  const glm::dvec3 wdot = -(detail::dot(up, fdot) * f + detail::dot(up, f) * fdot);
+  const glm::dvec3 udot = (wdot - detail::dot(wdot, u) * u) / length;
+  return detail::dot(udot, detail::cross(f, u));
+}
+
+}  // namespace
+
+bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& velocity,
+                                          const glm::dvec3* target, const glm::dvec3& target_velocity,
+                                          glm::dvec3* out) const noexcept {
+  const detail::RailExtras& x = extras();
+  const glm::dvec3& t = p.tangent;
+  if (orientation_mode_ == OrientationMode::kKeys || t == glm::dvec3(0.0) || path().kind() == PathKind::kStep)
+    return false;
+  // d distance / d time along the path (signed: ping-pong's way back is negative), and the
+  // tangent's turn dt/dtime = curvature vector * that rate.
+  const double rate = detail::dot(velocity, t);
+  // At a knot the curvature can jump (a path that is only C1 there): the turn is then the one of
+  // the segment that starts at the knot, whichever way the rail runs (so it depends on the place).
+  const SegmentDerivatives d = path().derivatives(p.at);
+  const double speed2 = detail::dot(d.d1, d.d1);
+  if (!(speed2 > 0.0)) return false;
+  const glm::dvec3 curvature = (d.d2 - detail::dot(d.d2, t) * t) / speed2;
+  const glm::dvec3 tdot = curvature * rate;
+  if (!detail::finite3(tdot)) return false;
+  glm::dvec3 f = t, fdot = tdot;
+  double about_forward = 0.0;  // the frame's turn rate about f beyond f x fdot
+  switch (orientation_mode_) {
+    case OrientationMode::kRmf:
+      about_forward = frames_.twist_per_distance() * rate;
+      break;
+    case OrientationMode::kTangent:
+      if (!has_perpendicular_up(t, x.up)) return false;
+      about_forward = up_turn_rate(t, tdot, x.up);
+      break;
+    case OrientationMode::kLookAt: {
+      const glm::dvec3 aim = (target ? *target : x.target) - p.position;
+      const double length = norm(aim);
+      if (!(length > 1e-12 * std::max(1.0, norm(p.position)))) return false;
+      f = aim / length;
+      if (!has_perpendicular_up(f, x.up)) return false;
+      const glm::dvec3 aim_rate = target_velocity - velocity;
+      fdot = (aim_rate - detail::dot(aim_rate, f) * f) / length;
+      about_forward = up_turn_rate(f, fdot, x.up);
+      break;
+    }
+    case OrientationMode::kKeys: return false;
+  }
+  if (has_roll_) about_forward += x.keys().roll.slope(p.distance) * rate;
+  const glm::dvec3 w = detail::cross(f, fdot) + about_forward * f;
+  if (!detail::finite3(w)) return false;
+  *out = m.moving || target_velocity != glm::dvec3(0.0) ? w : glm::dvec3(0.0);
+  return true;
 }
 
 RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
@@ -361,15 +424,20 @@ RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dv
   RailSample s;
   s.time = time;
   fill_pose(p, target, &s);
-  if (has_fields(fields, SampleFields::kVelocity)) {
-    if (timing_mode_ == TimingMode::kKeys) {
-      if (m.moving) s.velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
-    } else {
-      s.velocity = p.tangent * p.speed;
-    }
+  if (fields == SampleFields::kTransform) return s;
+  glm::dvec3 velocity(0.0);
+  if (timing_mode_ == TimingMode::kKeys) {
+    if (m.moving) velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
+  } else {
+    velocity = p.tangent * p.speed;
   }
-  if (has_fields(fields, SampleFields::kAngularVelocity) && std::isfinite(time))
-    s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
+  if (has_fields(fields, SampleFields::kVelocity)) s.velocity = velocity;
+  if (has_fields(fields, SampleFields::kAngularVelocity) && std::isfinite(time)) {
+    const glm::dvec3 target_velocity =
+        target_rail ? target_rail->sample(time, nullptr, nullptr, SampleFields::kVelocity).velocity : glm::dvec3(0.0);
+    if (!analytic_angular_velocity(m, p, velocity, target, target_velocity, &s.angular_velocity))
+      s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
+  }
   return s;
 }
 

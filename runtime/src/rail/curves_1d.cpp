@@ -172,42 +172,64 @@ KeyCurve<T>::KeyCurve(const std::vector<std::pair<double, T>>& keys, double peri
 }
 
 template <typename T>
+bool KeyCurve<T>::interval(double* x, std::size_t* i, std::size_t* j, double* x0, double* x1) const noexcept {
+  const std::size_t n = x_.size();
+  if (!std::isfinite(*x)) *x = x_.front();  // NaN, and infinities (which cannot be wrapped)
+  if (period_ > 0.0) {
+    // Wrap into [x_first, x_first + period) and use the interval that crosses the seam if needed.
+    *x = x_.front() + (*x - x_.front()) - period_ * std::floor((*x - x_.front()) / period_);
+    if (*x >= x_.back()) {
+      *i = n - 1;
+      *j = 0;
+      *x0 = x_.back();
+      *x1 = x_.front() + period_;
+      return true;
+    }
+  } else {
+    if (!(*x > x_.front())) {
+      *i = 0;
+      return false;
+    }
+    if (*x >= x_.back()) {
+      *i = n - 1;
+      return false;
+    }
+  }
+  const auto it = std::upper_bound(x_.begin(), x_.end(), *x);
+  *i = static_cast<std::size_t>(it - x_.begin()) - 1;
+  *j = *i + 1;
+  *x0 = x_[*i];
+  *x1 = x_[*j];
+  return true;
+}
+
+template <typename T>
 T KeyCurve<T>::value(double x) const noexcept {
   const std::size_t n = x_.size();
   if (n == 0) return T(0.0);
   if (n == 1) return y_[0];
-  if (!std::isfinite(x)) x = x_.front();  // NaN, and infinities (which cannot be wrapped)
-  std::size_t i, j;
-  double x0, x1;
-  if (period_ > 0.0) {
-    // Wrap into [x_first, x_first + period) and use the interval that crosses the seam if needed.
-    x = x_.front() + (x - x_.front()) - period_ * std::floor((x - x_.front()) / period_);
-    if (x >= x_.back()) {
-      i = n - 1;
-      j = 0;
-      x0 = x_.back();
-      x1 = x_.front() + period_;
-    } else {
-      const auto it = std::upper_bound(x_.begin(), x_.end(), x);
-      i = static_cast<std::size_t>(it - x_.begin()) - 1;
-      j = i + 1;
-      x0 = x_[i];
-      x1 = x_[j];
-    }
-  } else {
-    if (!(x > x_.front())) return y_.front();
-    if (x >= x_.back()) return y_.back();
-    const auto it = std::upper_bound(x_.begin(), x_.end(), x);
-    i = static_cast<std::size_t>(it - x_.begin()) - 1;
-    j = i + 1;
-    x0 = x_[i];
-    x1 = x_[j];
-  }
+  std::size_t i = 0, j = 0;
+  double x0 = 0.0, x1 = 0.0;
+  if (!interval(&x, &i, &j, &x0, &x1)) return y_[i];  // held at an end key
   const double h = x1 - x0;
   if (!(h > 0.0)) return y_[i];
   const double s = (x - x0) / h, s2 = s * s, s3 = s2 * s;
   if (s <= 0.0) return y_[i];
   return (2 * s3 - 3 * s2 + 1) * y_[i] + ((s3 - 2 * s2 + s) * h) * m_[i] + (-2 * s3 + 3 * s2) * y_[j] + ((s3 - s2) * h) * m_[j];
+}
+
+template <typename T>
+T KeyCurve<T>::slope(double x) const noexcept {
+  if (x_.size() < 2) return T(0.0);
+  std::size_t i = 0, j = 0;
+  double x0 = 0.0, x1 = 0.0;
+  if (!interval(&x, &i, &j, &x0, &x1)) return T(0.0);  // held at an end key
+  const double h = x1 - x0;
+  if (!(h > 0.0)) return T(0.0);
+  const double s = (x - x0) / h, s2 = s * s;
+  // d/dx of value(): the Hermite basis differentiated in s, divided by h.
+  return ((6 * s2 - 6 * s) / h) * y_[i] + (3 * s2 - 4 * s + 1) * m_[i] + ((-6 * s2 + 6 * s) / h) * y_[j] +
+         (3 * s2 - 2 * s) * m_[j];
 }
 
 template class KeyCurve<double>;

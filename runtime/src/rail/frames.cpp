@@ -55,7 +55,7 @@ glm::dvec3 minimal_rotation(const glm::dvec3& r0, const glm::dvec3& t0, const gl
 // Where the path reverses between the two points (t1 = -t0 along the chord), the first reflection
 // already takes t0 to t1 and the second is skipped: as in minimal_rotation, the normal is kept.
 // *mirrored as for minimal_rotation.
-glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
+PATHRAIL_HOT_INLINE glm::dvec3 double_reflection(const glm::dvec3& x0, const glm::dvec3& t0, const glm::dvec3& r0, const glm::dvec3& x1,
                              const glm::dvec3& t1, double scale, bool* mirrored = nullptr) {
   const glm::dvec3 v1 = x1 - x0;
   const double c1 = dot(v1, v1);
@@ -445,6 +445,12 @@ glm::dvec3 RailFrames::normal_at(SegmentLocation at, double distance, const glm:
   }
   // Rodrigues with the turn's cosine and sine (n is perpendicular to the unit tangent).
   return n * turn_cos + cross(tangent, n) * turn_sin + tangent * (dot(tangent, n) * (1.0 - turn_cos));
+}
+
+double RailFrames::twist_per_distance() const noexcept {
+  if (!table_ || !table_->has_frames()) return 0.0;
+  const double own = seed_ && seed_->loop_twist_delta != 0.0 && seed_->length > 0.0 ? seed_->loop_twist_delta / seed_->length : 0.0;
+  return table_->twist_per_distance() + own;
 }
 
 glm::dvec3 forward_axis_vector(ForwardAxis axis) noexcept {

@@ -127,9 +127,13 @@ class BakedRail {
   /// still. RailSet::sample follows the target rail instead, its motion included. Never allocates.
   /// `fields` says which velocities to compute (none by default; those not asked for stay zero).
   /// Velocities are zero outside the motion of a clamp rail and at a NaN or infinite time. The
-  /// angular velocity is a central difference of the rotation over +-1e-4 max(1, T) of motion time,
-  /// one-sided (second order) where that would cross a wrap seam or an end (from the side the
-  /// sample is on: a loop at the start, ping-pong at T arriving).
+  /// angular velocity is in closed form for rmf, tangent and look-at frames (the tangent's turn
+  /// t x dt/dtime from the curvature, the closing twist's and the roll's rates about the forward
+  /// axis; an up frame's turn about it from the derivative of up made perpendicular). Elsewhere
+  /// (keys orientation; where up is parallel to the direction, a look-at rail stands on its
+  /// target, or the path does not move) it is a central difference of the rotation over
+  /// +-1e-4 max(1, T) of motion time, one-sided (second order) where that would cross a wrap seam
+  /// or an end (from the side the sample is on: a loop at the start, ping-pong at T arriving).
   RailSample sample(double time, RailCursor* cursor = nullptr, const glm::dvec3* target_position = nullptr,
                     SampleFields fields = SampleFields::kTransform) const noexcept;
   /// The same with the fields first: sample(time, cursor, nullptr, fields).
@@ -178,6 +182,11 @@ class BakedRail {
   void fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
+  // The angular velocity in closed form (rmf, tangent, look-at); false where the frame has none
+  // there (then angular_velocity's finite difference). `target_velocity` is the look-at target's.
+  bool analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& velocity,
+                                 const glm::dvec3* target, const glm::dvec3& target_velocity,
+                                 glm::dvec3* out) const noexcept;
   RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail,
                          SampleFields fields) const noexcept;
 

@@ -44,9 +44,14 @@ class KeyCurve {
   KeyCurve() = default;
   KeyCurve(const std::vector<std::pair<double, T>>& keys, double period);
   T value(double x) const noexcept;
+  /// d value / dx (0 where the curve holds an end value or has one key).
+  T slope(double x) const noexcept;
   bool empty() const noexcept { return x_.empty(); }
 
  private:
+  // The interval [x0, x1] of keys i, j that (wrapped) x falls in; false where x is outside the
+  // keys of an open curve (value() then holds key i).
+  bool interval(double* x, std::size_t* i, std::size_t* j, double* x0, double* x1) const noexcept;
   std::vector<double> x_;
   std::vector<T> y_, m_;
   double period_ = 0.0;

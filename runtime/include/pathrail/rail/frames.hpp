@@ -60,6 +60,8 @@ class RotationMinimizingFrames {
                        bool* mirrored) const noexcept;
   /// The twist (radians) spread along a closed loop; 0 on an open path.
   double closing_twist() const noexcept { return twist_; }
+  /// The rate (radians per unit distance) at which that twist turns the frames about the tangent.
+  double twist_per_distance() const noexcept { return length_ > 0.0 ? twist_ / length_ : 0.0; }
   /// Whether the transport once round a closed loop (seam included) is a mirror.
   bool loop_mirrored() const noexcept { return loop_mirrored_; }
   /// False for a path that never moves (normal_at then returns `up`).
@@ -132,6 +134,11 @@ class RailFrames {
                        const glm::dvec3& tangent) const noexcept;
   /// The shared table (null when the rail was built without frames).
   const std::shared_ptr<const RotationMinimizingFrames>& table() const noexcept { return table_; }
+  /// The rate (radians per unit distance) at which the rail's normals turn about the tangent beyond
+  /// the transport: the closing twist spread along a loop (0 on an open path). The transport
+  /// itself does not turn about the tangent, so a rotation-minimizing frame's angular velocity is
+  /// t x dt/dtime plus this rate times d distance / dtime about t.
+  double twist_per_distance() const noexcept;
   /// The constant turn (radians) about the tangent from the table's frames to this rail's.
   double seed_angle() const noexcept { return seed_ ? seed_->angle : 0.0; }
 
