@@ -46,6 +46,13 @@ target_link_libraries(bench_edit PRIVATE pathrail_bench_support pathrail::tools 
 pathrail_set_warnings(bench_edit)
 pathrail_set_determinism(bench_edit)
 
+# Rail sampling: every orientation mode per call, with and without velocities, float and double,
+# batches, and one frame of many rails through the frame job on 1 and 2 threads.
+add_executable(bench_rail_sampling bench_rail_sampling.cpp)
+target_link_libraries(bench_rail_sampling PRIVATE pathrail_bench_support benchmark::benchmark)
+pathrail_set_warnings(bench_rail_sampling)
+pathrail_set_determinism(bench_rail_sampling)
+
 # Callgrind: instruction counts of the sample paths. A copy of the runtime built with -O3 -mavx2
 # -mfma (its sources read from the runtime target, so the list stays in sync), a plain executable
 # (no Google Benchmark) that runs each kernel a fixed number of times between CALLGRIND_TOGGLE_COLLECT
@@ -65,7 +72,7 @@ if(PATHRAIL_CALLGRIND_INCLUDE)
   add_library(pathrail_runtime_avx2 STATIC ${avx2_sources})
   target_include_directories(pathrail_runtime_avx2 PRIVATE ${runtime_dir}/src PUBLIC ${runtime_dir}/include)
   target_compile_features(pathrail_runtime_avx2 PUBLIC cxx_std_17)
-  target_link_libraries(pathrail_runtime_avx2 PUBLIC glm::glm)
+  target_link_libraries(pathrail_runtime_avx2 PUBLIC glm::glm Threads::Threads)
   target_compile_options(pathrail_runtime_avx2 PRIVATE -O3 ${PATHRAIL_BENCH_ARCH})
   pathrail_set_determinism(pathrail_runtime_avx2)
 
@@ -85,3 +92,6 @@ if(PATHRAIL_CALLGRIND_INCLUDE)
                                     WORLD_EXECUTE)
   endif()
 endif()
+
+# Whole-process runs against three.js (npm, under Node): a driver program and the scripts beside it.
+add_subdirectory(threejs)

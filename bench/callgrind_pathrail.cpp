@@ -73,13 +73,27 @@ __attribute__((noinline)) void uniform_exact(const BakedPath& path) {
     g_ring[k & (kRing - 1)] = path.position(path.locate_distance_exact(static_cast<double>(k) * step));
 }
 
-// A full rail sample (position, rotation, velocity, angular velocity) at frame times with a
-// cursor, on a rail of `mode` with speed timing along the fixture's path.
-__attribute__((noinline)) void rail_seq(const BakedRail& rail) {
+// A rail sample at frame times with a cursor, on a rail of `mode` with speed timing along the
+// fixture's path: the default sample (transform and camera values), or with `fields`.
+__attribute__((noinline)) void rail_seq(const BakedRail& rail, SampleFields fields = SampleFields::kTransform) {
   RailCursor cursor;
   const double step = rail.duration() / static_cast<double>(kSamples);
   for (std::size_t k = 0; k < kSamples; ++k)
-    g_ring[k & (kRing - 1)] = rail.sample(static_cast<double>(k) * step, &cursor).transform.position;
+    g_ring[k & (kRing - 1)] = rail.sample(static_cast<double>(k) * step, &cursor, nullptr, fields).transform.position;
+}
+
+// The default sample at random times, without a cursor.
+__attribute__((noinline)) void rail_rand(const BakedRail& rail, const std::vector<double>& times) {
+  for (std::size_t k = 0; k < kSamples; ++k) g_ring[k & (kRing - 1)] = rail.sample(times[k]).transform.position;
+}
+
+// The float transform (transform_at_f) at frame times with a cursor.
+std::vector<glm::vec3> g_ring_f(kRing);
+__attribute__((noinline)) void rail_float_seq(const BakedRail& rail) {
+  RailCursor cursor;
+  const double step = rail.duration() / static_cast<double>(kSamples);
+  for (std::size_t k = 0; k < kSamples; ++k)
+    g_ring_f[k & (kRing - 1)] = rail.transform_at_f(static_cast<double>(k) * step, glm::dvec3(0.0), &cursor).position;
 }
 
 BakedRail rail_on(const Fixture& f, OrientationMode mode) {
@@ -132,6 +146,18 @@ int main() {
     const BakedRail rmf = rail_on(f, OrientationMode::kRmf), look_at = rail_on(f, OrientationMode::kLookAt);
     measure("rail-rmf-seq/" + f.name, kSamples, 1, [&] { rail_seq(rmf); });
     measure("rail-look-at-seq/" + f.name, kSamples, 1, [&] { rail_seq(look_at); });
+    if (f.name == "walk-uniform") {
+      const BakedRail tangent = rail_on(f, OrientationMode::kTangent);
+      std::vector<double> times;
+      for (double d : distances) times.push_back(d / 10.0);
+      measure("rail-tangent-seq/" + f.name, kSamples, 1, [&] { rail_seq(tangent); });
+      measure("rail-rmf-rand/" + f.name, kSamples, 1, [&] { rail_rand(rmf, times); });
+      measure("rail-rmf-float-seq/" + f.name, kSamples, 1, [&] { rail_float_seq(rmf); });
+      for (const auto& [mode, rail] : {std::pair<const char*, const BakedRail*>{"rmf", &rmf}, {"tangent", &tangent},
+                                       {"look-at", &look_at}})
+        measure(std::string("rail-") + mode + "-seq-velocities/" + f.name, kSamples, 1,
+                [&, r = rail] { rail_seq(*r, SampleFields::kVelocities); });
+    }
     // No warm-up: building the fixture already ran every instruction of the build once.
     measure(
         "build/" + f.name, path.segment_count(), 1,
