@@ -211,6 +211,34 @@ TEST_SUITE("SamplingApi") {
     }
   }
 
+  TEST_CASE("one cursor passed between rails and paths gives each rail's own samples bit for bit") {
+    // The cursor keeps a sub-interval, a curve and a frame segment of the table it last read; a
+    // table of another rail, path or set (or a path built again, perhaps at the same address)
+    // must refill it, never read what it kept.
+    RailCursor shared;
+    for (int round = 0; round < 2; ++round) {
+      for (const GoldenSet& g : sets()) {
+        for (std::size_t r = 0; r < g.set.rails().size(); ++r) {
+          const BakedRail& rail = g.set.rails()[r];
+          for (std::size_t k = 0; k < 6; ++k) {
+            const double t = frame_time(rail, k * 25);
+            RailCursor fresh;
+            INFO(g.label, " rail ", r, " t = ", t);
+            CHECK(same_transform(g.set.transform_at(r, t, &shared), g.set.transform_at(r, t, &fresh)));
+            CHECK(same_transform(g.set.transform_at(r, t, &shared), g.set.transform_at(r, t)));
+          }
+        }
+      }
+    }
+    // Paths built again and again (each new table may reuse a freed one's memory).
+    RailCursor cursor;
+    for (int k = 0; k < 20; ++k) {
+      const GoldenSet g = make_golden_set(static_cast<std::size_t>(k) % 4, k % 2 == 1);
+      const double t = frame_time(g.set.rails()[0], 40);
+      CHECK(same_transform(g.set.transform_at(0, t, &cursor), g.set.transform_at(0, t)));
+    }
+  }
+
   TEST_CASE("invalid frame jobs are refused and write nothing") {
     const RailSet& set = sets()[0].set;
     std::vector<Transform> out(set.rails().size(), Transform{});

@@ -1,6 +1,7 @@
 #include "pathrail/path/arc_length.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -507,9 +508,44 @@ void ArcLengthTable::locate(double distance, std::size_t* segment, double* u) co
   evaluate(seed(distance), distance, segment, u);
 }
 
+std::uint64_t detail::next_table_identity() noexcept {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
+// Keeps entry `at` in the cursor with the distances it covers: from its start to the next entry's
+// start in its chunk, or to the next chunk's first knot (the range the chunk search gives it).
+void ArcLengthTable::remember(Where at, DistanceCursor* cursor) const noexcept {
+  const detail::PathChunk& chunk = *chunks_[at.chunk];
+  const ChunkView view{&chunk, knot_distances_.data() + chunk_first_[at.chunk], chunk_first_[at.chunk]};
+  const std::size_t e = at.entry;
+  const std::uint16_t local = chunk.entry_segment[e];
+  const bool last_of_chunk = e + 1 == chunk.entries.size();
+  const bool last_of_segment = last_of_chunk || chunk.entry_segment[e + 1] != local;
+  cursor->table = identity_;
+  cursor->entry = &chunk.entries[e];
+  cursor->lo = view.start(e);
+  cursor->hi = !last_of_chunk ? view.start(e + 1)
+                              : (at.chunk + 1 < chunks_.size() ? knot_distances_[chunk_first_[at.chunk + 1]] : total_);
+  cursor->upper = last_of_segment ? 1.0 : chunk.entries[e + 1].u0;
+  cursor->segment = view.first_segment + local;
+  cursor->curve = &chunk.segments[local].curve;
+}
+
 void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t* segment, double* u) const noexcept {
   if (chunks_.empty() || !(distance > 0.0) || distance >= total_) {
     locate(distance, segment, u);
+    return;
+  }
+  // Still in the sub-interval the cursor keeps: ChunkView::evaluate on it, from the kept values.
+  if (cursor->table == identity_ && distance >= cursor->lo && distance < cursor->hi) {
+    const detail::Subinterval& entry = *static_cast<const detail::Subinterval*>(cursor->entry);
+    *segment = cursor->segment;
+    double sigma = (distance - cursor->lo) * entry.inv_length;
+    sigma = std::clamp(sigma, 0.0, 1.0);
+    const double* c = entry.c;
+    const double value = entry.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
+    *u = std::clamp(value, entry.u0, cursor->upper);
     return;
   }
   // The cursor's chunk still holds the distance when its entry starts at or before it and the next
@@ -522,6 +558,7 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
         (c + 1 == chunks_.size() || distance < knot_distances_[chunk_first_[c + 1]])) {
       const std::size_t at = view.forward(distance, e);
       cursor->subinterval = static_cast<std::uint32_t>(at);
+      remember({c, at}, cursor);
       view.evaluate(at, distance, segment, u);
       return;
     }
@@ -529,6 +566,7 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
   const Where at = seed(distance);
   cursor->chunk = static_cast<std::uint32_t>(at.chunk);
   cursor->subinterval = static_cast<std::uint32_t>(at.entry);
+  remember(at, cursor);
   evaluate(at, distance, segment, u);
 }
 

@@ -206,6 +206,18 @@ glm::dvec3 BakedPath::position(SegmentLocation at) const noexcept {
   return evaluate(arc_.segment(at.segment), at.u);
 }
 
+void BakedPath::position_and_tangent(SegmentLocation at, const DistanceCursor* cursor, glm::dvec3* position,
+                                     glm::dvec3* tangent) const noexcept {
+  const BezierSegment* s = cursor && kind_ != PathKind::kStep ? arc_.cursor_segment(*cursor, at.segment) : nullptr;
+  if (!s) {
+    *position = this->position(at);
+    *tangent = unit_tangent(at);
+    return;
+  }
+  *position = evaluate(*s, at.u);
+  if (!clear_direction(*s, at.u, tangent)) *tangent = unit_tangent(at);
+}
+
 void BakedPath::positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept {
   DistanceCursor cursor;
   for (std::size_t k = 0; k < count; ++k)

@@ -179,6 +179,7 @@ PATHRAIL_HOT_INLINE BakedRail::Motion BakedRail::motion(double time) const noexc
 PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailCursor* cursor) const noexcept {
   const double tau = m.tau;
   Placement p;
+  p.frames = cursor ? &cursor->frames : nullptr;
   const double L = path().length();
   double rate = 0.0;
   switch (timing_mode_) {
@@ -227,8 +228,7 @@ PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailC
   }
   p.at = cursor ? path().locate_distance(p.distance, &cursor->distance) : path().locate_distance(p.distance);
   p.speed = m.moving ? rate * m.direction : 0.0;
-  p.position = path().position(p.at);
-  p.tangent = path().unit_tangent(p.at);
+  path().position_and_tangent(p.at, cursor ? &cursor->distance : nullptr, &p.position, &p.tangent);
   return p;
 }
 
@@ -239,7 +239,7 @@ PATHRAIL_HOT_INLINE glm::dquat BakedRail::orientation(const Placement& p, const 
   const glm::dvec3& position = p.position;
   const glm::dvec3& tangent = p.tangent;
   const bool has_tangent = tangent != glm::dvec3(0.0);
-  auto rmf_normal = [&] { return frames_.normal_at(p.at, p.distance, position, tangent); };
+  auto rmf_normal = [&] { return frames_.normal_at(p.at, p.distance, position, tangent, p.frames); };
   switch (orientation_mode_) {
     case OrientationMode::kRmf:
       if (has_tangent) q = frame_rotation(tangent, rmf_normal(), axis);
@@ -462,6 +462,7 @@ TransformF BakedRail::transform_at_f(double time, const glm::dvec3& origin, Rail
 
 BakedRail::Placement BakedRail::place_at_distance(double distance, RailCursor* cursor) const noexcept {
   Placement p;
+  p.frames = cursor ? &cursor->frames : nullptr;
   const BakedPath& on = path();
   const double L = on.length();
   // A closed path wraps (the location does); the distance reported is the wrapped one, in [0, L].
@@ -472,8 +473,7 @@ BakedRail::Placement BakedRail::place_at_distance(double distance, RailCursor* c
   }
   p.distance = std::clamp(distance, 0.0, L);
   p.at = cursor ? on.locate_distance(p.distance, &cursor->distance) : on.locate_distance(p.distance);
-  p.position = on.position(p.at);
-  p.tangent = on.unit_tangent(p.at);
+  on.position_and_tangent(p.at, cursor ? &cursor->distance : nullptr, &p.position, &p.tangent);
   return p;
 }
 
@@ -487,6 +487,43 @@ RailSample BakedRail::sample_at_distance(double distance, RailCursor* cursor,
 
 RailSample BakedRail::sample_at_ratio(double ratio, RailCursor* cursor, const glm::dvec3* target_position) const noexcept {
   return sample_at_distance(ratio * path().length(), cursor, target_position);
+}
+
+namespace {
+
+inline void prefetch_line(const void* p) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  if (p) __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
+// Every cache line of an object.
+template <typename T>
+inline void prefetch_object(const T* object) noexcept {
+  for (std::size_t at = 0; object && at < sizeof(T); at += 64) prefetch_line(reinterpret_cast<const char*>(object) + at);
+}
+
+}  // namespace
+
+void BakedRail::prefetch(const RailCursor& cursor) const noexcept {
+  prefetch_object(path_.get());
+  prefetch_object(frames_.table().get());
+  prefetch_line(extras_.get());
+  // Each object's first and last byte: a 64-byte sub-interval, a 96-byte curve and a 72-byte frame
+  // sample can each straddle one more line than their size needs.
+  const auto span = [](const void* p, std::size_t size) {
+    if (!p) return;
+    prefetch_line(p);
+    prefetch_line(static_cast<const char*>(p) + 64);
+    if (size > 128) prefetch_line(static_cast<const char*>(p) + 128);
+    prefetch_line(static_cast<const char*>(p) + size - 1);
+  };
+  span(cursor.distance.entry, 64);
+  span(cursor.distance.curve, 96);
+  span(cursor.frames.last, 72);
+  prefetch_line(cursor.frames.odd);
 }
 
 glm::dvec3 BakedRail::position_at(double time) const noexcept { return place(motion(time), nullptr).position; }

@@ -356,26 +356,40 @@ glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distan
 }
 
 glm::dvec3 RotationMinimizingFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
-                                               const glm::dvec3& tangent, bool* mirrored) const noexcept {
+                                               const glm::dvec3& tangent, bool* mirrored,
+                                               FrameCursor* cursor) const noexcept {
   if (mirrored) *mirrored = false;
   if (placements_.empty()) return up_;
   const double scaled = at.u * per_segment_;
   int k = scaled >= per_segment_ ? per_segment_ : static_cast<int>(scaled);
   if (k < 0) k = 0;
-  const Placement& place = placements_[at.segment];
-  const Chunk::Segment& seg = place.chunk->segments[place.index];
-  const std::size_t index = seg.first_sample + static_cast<std::size_t>(k);
-  const Chunk::Sample& s = place.chunk->samples[index];
+  // The segment's frames, from the cursor while it stays on the segment.
+  FrameCursor here;
+  FrameCursor& seg = cursor ? *cursor : here;
+  if (!cursor || seg.table != identity_ || seg.segment != at.segment) {
+    const Placement& place = placements_[at.segment];
+    const Chunk::Segment& record = place.chunk->segments[place.index];
+    seg.table = identity_;
+    seg.segment = at.segment;
+    seg.samples = &place.chunk->samples[record.first_sample];
+    seg.odd = &place.chunk->odd[record.first_sample];
+    seg.scale = record.scale;
+    seg.cos = place.cos;
+    seg.sin = place.sin;
+    seg.mirrored = place.mirrored;
+  }
+  const Chunk::Sample& s = static_cast<const Chunk::Sample*>(seg.samples)[k];
+  seg.last = &s;
   glm::dvec3 normal = s.normal;
   bool step_mirrored = false;
   if (static_cast<double>(k) != scaled) {
     normal = double_reflection(s.position, s.tangent, s.normal, position, tangent, seg.scale, &step_mirrored);
   }
   normal = perpendicular_up(tangent, normal, s.normal);
-  const bool odd = (place.chunk->odd[index] != 0) != step_mirrored;
-  if (mirrored) *mirrored = place.mirrored != odd;
+  const bool odd = (seg.odd[k] != 0) != step_mirrored;
+  if (mirrored) *mirrored = seg.mirrored != odd;
   // The segment's placing turn about the tangent (its sense reversed after an odd number of mirrors).
-  const double c = place.cos, sn = odd ? -place.sin : place.sin;
+  const double c = seg.cos, sn = odd ? -seg.sin : seg.sin;
   if (c != 1.0 || sn != 0.0) normal = normal * c + cross(tangent, normal) * sn + tangent * (dot(tangent, normal) * (1.0 - c));
   if (twist_ != 0.0 && length_ > 0.0) {
     // The start of the loop takes none of the twist, whatever distance came with it (a closed path
@@ -426,12 +440,12 @@ RailFrames::RailFrames(std::shared_ptr<const RotationMinimizingFrames> table, co
 }
 
 glm::dvec3 RailFrames::normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
-                                 const glm::dvec3& tangent) const noexcept {
+                                 const glm::dvec3& tangent, FrameCursor* cursor) const noexcept {
   if (!table_ || !table_->has_frames()) return seed_ ? seed_->up : kFrameTableUp;
   // The table's normals are the rail's: no turn, so whether the transport mirrored does not matter.
-  if (!seed_) return table_->normal_at(at, distance, position, tangent);
+  if (!seed_) return table_->normal_at(at, distance, position, tangent, nullptr, cursor);
   bool mirrored = false;
-  const glm::dvec3 n = table_->normal_at(at, distance, position, tangent, &mirrored);
+  const glm::dvec3 n = table_->normal_at(at, distance, position, tangent, &mirrored, cursor);
   const Seed& seed = *seed_;
   // After an odd number of mirror steps (reversals of the path) the turn about the tangent runs the
   // other way. On a loop whose transport is a mirror, the rail's closing twist also differs from

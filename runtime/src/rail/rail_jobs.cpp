@@ -4,6 +4,16 @@ namespace pathrail {
 
 namespace {
 
+// The two cache lines of a rail's core (128 bytes), a step before BakedRail::prefetch reads them.
+inline void prefetch_object(const BakedRail* rail) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(rail);
+  __builtin_prefetch(reinterpret_cast<const char*>(rail) + 64);
+#else
+  (void)rail;
+#endif
+}
+
 void store(const TransformArraysF& soa, std::size_t k, const TransformF& t) noexcept {
   soa.px[k] = t.position.x;
   soa.py[k] = t.position.y;
@@ -30,7 +40,13 @@ bool RailTransformsJob::valid() const noexcept {
 }
 
 void RailTransformsJob::run(std::size_t begin, std::size_t end) const noexcept {
+  // Rails far apart in memory each miss the cache several times over: ask for a rail's data a few
+  // rails ahead, so that those loads overlap the samples in between.
+  constexpr std::size_t kAhead = 8;
+  auto rail_at = [this](std::size_t k) -> const BakedRail& { return set ? set->rails()[first + k] : *rails[k]; };
   for (std::size_t k = begin; k < end; ++k) {
+    if (k + 2 * kAhead < end) prefetch_object(&rail_at(k + 2 * kAhead));
+    if (cursors && k + kAhead < end) rail_at(k + kAhead).prefetch(cursors[k + kAhead]);
     RailCursor* cursor = cursors ? &cursors[k] : nullptr;
     const Transform t = set ? set->transform_at(first + k, time, cursor) : rails[k]->transform_at(time, cursor);
     if (out) out[k] = t;

@@ -41,10 +41,21 @@ struct ArcLengthOptions {
 struct DistanceCursor {
   std::uint32_t chunk = 0;
   std::uint32_t subinterval = 0;  // within the chunk
+  // The sub-interval last found, kept so that frames that stay in it read nothing else of the
+  // table: valid while `table` is the identity of the table that filled it (each table has its
+  // own, never reused, so a cursor from another table or an earlier edit is simply re-seeded).
+  std::uint64_t table = 0;
+  const void* entry = nullptr;  // the sub-interval (internal)
+  const void* curve = nullptr;  // its segment's curve (what a batch prefetches)
+  double lo = 0.0, hi = 0.0;    // the distances it covers, [lo, hi)
+  double upper = 1.0;           // u never goes past it there
+  std::size_t segment = 0;
 };
 
 namespace detail {
 struct PathChunk;
+/// A fresh identity for a table (never 0, never reused in a process).
+std::uint64_t next_table_identity() noexcept;
 /// One segment as a table stores it (inside a shared chunk). Internal; SegmentView reads `curve`.
 struct SegmentRecord {
   BezierSegment curve;
@@ -158,6 +169,11 @@ class ArcLengthTable {
   /// The same, refined by one safeguarded Newton step on the exact arc length (Gauss-Legendre from
   /// the sub-interval start), for about 1e-9 relative speed error at several times the cost.
   void locate_exact(double distance, std::size_t* segment, double* u) const noexcept;
+  /// Segment i's curve as the cursor kept it, when the cursor last found a sub-interval of segment i
+  /// of this table (then it is segment(i) itself); null otherwise.
+  const BezierSegment* cursor_segment(const DistanceCursor& cursor, std::size_t i) const noexcept {
+    return cursor.table == identity_ && cursor.segment == i ? static_cast<const BezierSegment*>(cursor.curve) : nullptr;
+  }
 
  private:
   struct Where {
@@ -166,7 +182,11 @@ class ArcLengthTable {
   Where seed(double distance) const noexcept;
   void evaluate(Where at, double distance, std::size_t* segment, double* u) const noexcept;
   void index_chunks();
+  void remember(Where at, DistanceCursor* cursor) const noexcept;
 
+  // Identity for cursors: a copy shares the chunks (so the sub-intervals a cursor points at), and
+  // a moved-from table is empty (never read through a cursor), so both may keep it.
+  std::uint64_t identity_ = detail::next_table_identity();
   std::vector<std::shared_ptr<const detail::PathChunk>> chunks_;
   std::vector<std::uint32_t> chunk_first_;               // global index of each chunk's first segment
   std::vector<const detail::SegmentRecord*> records_;    // every segment's record, in its chunk

@@ -102,6 +102,10 @@ class BakedPath {
   /// of uniform-speed sampling): out[k] = position(locate_distance(first + k * step, &cursor)) with
   /// one cursor through the batch, bit for bit. No allocation.
   void positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept;
+  /// position(at) and unit_tangent(at), bit for bit, reading the segment through `cursor` when it
+  /// located `at` (no table lookup then).
+  void position_and_tangent(SegmentLocation at, const DistanceCursor* cursor, glm::dvec3* position,
+                            glm::dvec3* tangent) const noexcept;
   /// Position and derivatives with respect to u of that segment (zero derivatives for a step path).
   SegmentDerivatives derivatives(SegmentLocation at) const noexcept;
 

@@ -60,6 +60,7 @@ constexpr bool has_fields(SampleFields fields, SampleFields wanted) noexcept {
 /// Caller-held state that makes frame-to-frame sampling O(1). One per camera and thread.
 struct RailCursor {
   DistanceCursor distance;
+  FrameCursor frames;
 };
 
 class BakedRail {
@@ -156,6 +157,11 @@ class BakedRail {
   RailSample sample_at_ratio(double ratio, RailCursor* cursor = nullptr,
                              const glm::dvec3* target_position = nullptr) const noexcept;
 
+  /// Asks the processor to load what the next sample with `cursor` will read: the rail's path,
+  /// frame table and extras, and the table entries, curve and frame sample the cursor kept. A hint
+  /// for batches over many rails (call it a few rails ahead); it changes no result.
+  void prefetch(const RailCursor& cursor) const noexcept;
+
   /// Position only (what a target rail provides to the rail that looks at it).
   glm::dvec3 position_at(double time) const noexcept;
 
@@ -173,6 +179,7 @@ class BakedRail {
     double speed = 0.0;  // d distance / d time (0 in keys timing), signed by direction
     glm::dvec3 position{0.0};  // of `at`, evaluated once for every channel
     glm::dvec3 tangent{0.0};   // unit tangent at `at` (zero on a path that never moves)
+    FrameCursor* frames = nullptr;  // the caller's frame cursor, if any
   };
   Motion motion(double time) const noexcept;
   double follow_travel(double time) const noexcept;  // travel() of a kFollow rail

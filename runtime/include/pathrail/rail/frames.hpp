@@ -16,6 +16,19 @@
 
 namespace pathrail {
 
+/// Caller-held state for frame lookups that stay on one segment (part of RailCursor): where that
+/// segment's frames are, valid while `table` is the identity of the frame table that filled it
+/// (never reused, so a cursor from another table or an earlier edit is simply refilled).
+struct FrameCursor {
+  std::uint64_t table = 0;
+  std::size_t segment = 0;
+  const void* samples = nullptr;        // the segment's first frame sample (internal)
+  const void* last = nullptr;           // the sample read last (what a batch prefetches)
+  const std::uint8_t* odd = nullptr;    // its mirror parities
+  double scale = 0.0, cos = 1.0, sin = 0.0;
+  bool mirrored = false;
+};
+
 /// Rotation-minimizing frames baked at `samples_per_segment` points per segment. Between baked
 /// points, one more double-reflection step from the nearest baked point below gives the frame, so
 /// it stays orthonormal and continuous. Where the tangent jumps at a point (a polyline's corner, a
@@ -57,7 +70,7 @@ class RotationMinimizingFrames {
   /// The same, and whether the transport from the start to `at` is a mirror rather than a rotation
   /// (an odd number of steps where the path reversed and only one reflection could be made).
   glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position, const glm::dvec3& tangent,
-                       bool* mirrored) const noexcept;
+                       bool* mirrored, FrameCursor* cursor = nullptr) const noexcept;
   /// The twist (radians) spread along a closed loop; 0 on an open path.
   double closing_twist() const noexcept { return twist_; }
   /// The rate (radians per unit distance) at which that twist turns the frames about the tangent.
@@ -91,6 +104,8 @@ class RotationMinimizingFrames {
   void place(std::size_t from);
   void close_loop(const BakedPath& path);
 
+  // Identity for cursors (copies share the chunks the cursors point into; see ArcLengthTable).
+  std::uint64_t identity_ = detail::next_table_identity();
   std::vector<std::shared_ptr<const Chunk>> chunks_;
   std::vector<std::uint32_t> chunk_first_;  // first segment of each chunk
   std::vector<Placement> placements_;       // per segment (empty: a path that never moves)
@@ -131,7 +146,7 @@ class RailFrames {
   /// The rail's unit normal at a location with its position and unit tangent, as
   /// RotationMinimizingFrames::normal_at. A path that never moves gives the rail's `up`.
   glm::dvec3 normal_at(SegmentLocation at, double distance, const glm::dvec3& position,
-                       const glm::dvec3& tangent) const noexcept;
+                       const glm::dvec3& tangent, FrameCursor* cursor = nullptr) const noexcept;
   /// The shared table (null when the rail was built without frames).
   const std::shared_ptr<const RotationMinimizingFrames>& table() const noexcept { return table_; }
   /// The rate (radians per unit distance) at which the rail's normals turn about the tangent beyond
