@@ -63,6 +63,12 @@ __attribute__((noinline)) void uniform_seq(const BakedPath& path) {
     g_ring[k & (kRing - 1)] = path.position(path.locate_distance(static_cast<double>(k) * step, &cursor));
 }
 
+// The batch form: positions at evenly spaced distances (BakedPath::positions_at_distances).
+std::vector<glm::dvec3> g_batch(kSamples);
+__attribute__((noinline)) void uniform_batch(const BakedPath& path) {
+  path.positions_at_distances(0.0, path.length() / static_cast<double>(kSamples), kSamples, g_batch.data());
+}
+
 __attribute__((noinline)) void uniform_rand(const BakedPath& path, const std::vector<double>& distances) {
   for (std::size_t k = 0; k < kSamples; ++k) g_ring[k & (kRing - 1)] = path.position(path.locate_distance(distances[k]));
 }
@@ -142,6 +148,7 @@ int main() {
     measure("raw-rand/" + f.name, kSamples, 1, [&] { raw_rand(path, params); });
     measure("uniform-seq/" + f.name, kSamples, 1, [&] { uniform_seq(path); });
     measure("uniform-rand/" + f.name, kSamples, 1, [&] { uniform_rand(path, distances); });
+    measure("uniform-batch/" + f.name, kSamples, 1, [&] { uniform_batch(path); });
     measure("exact/" + f.name, kExactSamples, 1, [&] { uniform_exact(path); });
     const BakedRail rmf = rail_on(f, OrientationMode::kRmf), look_at = rail_on(f, OrientationMode::kLookAt);
     measure("rail-rmf-seq/" + f.name, kSamples, 1, [&] { rail_seq(rmf); });

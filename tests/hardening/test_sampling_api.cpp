@@ -4,7 +4,9 @@
 // distance and ratio, the batch functions and the frame job (on worker pools of 1, 2 and 3
 // threads) all give what a single sample gives, bit for bit. The pool's cases run under
 // ThreadSanitizer (their names contain "Thread").
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <thread>
 
@@ -236,6 +238,43 @@ TEST_SUITE("SamplingApi") {
       const GoldenSet g = make_golden_set(static_cast<std::size_t>(k) % 4, k % 2 == 1);
       const double t = frame_time(g.set.rails()[0], 40);
       CHECK(same_transform(g.set.transform_at(0, t, &cursor), g.set.transform_at(0, t)));
+    }
+  }
+
+  TEST_CASE("positions at evenly spaced distances equal single cursor lookups within rounding") {
+    for (const GoldenSet& g : sets()) {
+      for (const auto& shared : g.set.paths()) {
+        const BakedPath& path = *shared;
+        const double L = path.length();
+        // Within the path, across a closed path's seam and past an open path's ends, backwards, still.
+        const double firsts[] = {0.0, -0.3 * L - 1.0, 0.25 * L};
+        const double steps[] = {L / 997.0 + 1e-3, -L / 311.0 - 1e-3, 0.0, L / 20000.0};
+        for (double first : firsts) {
+          for (double step : steps) {
+            const std::size_t n = 3000;
+            std::vector<glm::dvec3> batch(n), single(n);
+            path.positions_at_distances(first, step, n, batch.data());
+            DistanceCursor cursor;
+            for (std::size_t k = 0; k < n; ++k)
+              single[k] = path.position(path.locate_distance(first + static_cast<double>(k) * step, &cursor));
+            INFO(g.label, " first ", first, " step ", step);
+            // The same locations; positions by Horner instead of de Casteljau: within 1e-12 of the
+            // path's scale, and exact where a single call returns a segment's end point.
+            double scale = 1.0, worst = 0.0;
+            for (const glm::dvec3& p : single) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+            for (std::size_t k = 0; k < n; ++k) {
+              const glm::dvec3 d = batch[k] - single[k];
+              worst = std::max({worst, std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+            }
+            CHECK(worst <= 1e-12 * scale);
+            for (std::size_t s = 0; s < path.segment_count(); ++s) {
+              const glm::dvec3 end = path.segment(s).p[3];
+              for (std::size_t k = 0; k < n; ++k)
+                if (single[k] == end) CHECK(batch[k] == end);
+            }
+          }
+        }
+      }
     }
   }
 

@@ -570,6 +570,25 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
   evaluate(at, distance, segment, u);
 }
 
+std::size_t ArcLengthTable::locate_run(const DistanceCursor& cursor, double first, double step, std::size_t begin,
+                                       std::size_t end, double* u) const noexcept {
+  if (cursor.table != identity_ || chunks_.empty()) return 0;
+  const detail::Subinterval& entry = *static_cast<const detail::Subinterval*>(cursor.entry);
+  // locate's cursor path takes the kept sub-interval only inside (0, L) and inside its range.
+  const double lo = std::max(cursor.lo, 0.0), hi = std::min(cursor.hi, total_);
+  const double c0 = entry.c[0], c1 = entry.c[1], c2 = entry.c[2], c3 = entry.c[3], c4 = entry.c[4];
+  const double u0 = entry.u0, inv = entry.inv_length, start = cursor.lo, upper = cursor.upper;
+  std::size_t k = begin;
+  for (; k < end; ++k) {
+    const double distance = first + static_cast<double>(k) * step;
+    if (!(distance > 0.0 && distance >= lo && distance < hi)) break;
+    const double sigma = std::clamp((distance - start) * inv, 0.0, 1.0);
+    const double value = u0 + sigma * (c0 + sigma * (c1 + sigma * (c2 + sigma * (c3 + sigma * c4))));
+    u[k - begin] = std::clamp(value, u0, upper);
+  }
+  return k - begin;
+}
+
 void ArcLengthTable::locate_exact(double distance, std::size_t* segment, double* u) const noexcept {
   if (chunks_.empty() || !(distance > 0.0) || distance >= total_) {
     locate(distance, segment, u);

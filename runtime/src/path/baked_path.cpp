@@ -1,6 +1,7 @@
 #include "pathrail/path/baked_path.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "detail/arc_length_quadrature.hpp"
@@ -220,8 +221,33 @@ void BakedPath::position_and_tangent(SegmentLocation at, const DistanceCursor* c
 
 void BakedPath::positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept {
   DistanceCursor cursor;
-  for (std::size_t k = 0; k < count; ++k)
+  constexpr std::size_t kRun = 256;
+  double u[kRun];
+  std::size_t k = 0;
+  while (k < count) {
+    // One sample as a single call makes it (it may wrap, clamp or move the cursor on), then the
+    // distances that follow it inside the same sub-interval: their u as the single calls find
+    // them (bit for bit), in one pass, and their positions in another, by Horner's rule on the
+    // segment's power basis (within rounding of de Casteljau; exact at u = 0 and u = 1).
     out[k] = position(locate_distance(first + static_cast<double>(k) * step, &cursor));
+    ++k;
+    const BezierSegment* s = kind_ != PathKind::kStep ? arc_.cursor_segment(cursor, cursor.segment) : nullptr;
+    if (!s) continue;
+    const std::array<glm::dvec3, 4> c = to_power_basis(*s);
+    for (;;) {
+      const std::size_t n = arc_.locate_run(cursor, first, step, k, std::min(count, k + kRun), u);
+      for (std::size_t j = 0; j < n; ++j) {
+        const double t = u[j];
+        glm::dvec3& p = out[k + j];
+        p.x = ((c[3].x * t + c[2].x) * t + c[1].x) * t + c[0].x;
+        p.y = ((c[3].y * t + c[2].y) * t + c[1].y) * t + c[0].y;
+        p.z = ((c[3].z * t + c[2].z) * t + c[1].z) * t + c[0].z;
+        if (t == 1.0) p = s->p[3];  // the segment's end exactly
+      }
+      k += n;
+      if (n < kRun) break;
+    }
+  }
 }
 
 SegmentDerivatives BakedPath::derivatives(SegmentLocation at) const noexcept {

@@ -169,6 +169,12 @@ class ArcLengthTable {
   /// The same, refined by one safeguarded Newton step on the exact arc length (Gauss-Legendre from
   /// the sub-interval start), for about 1e-9 relative speed error at several times the cost.
   void locate_exact(double distance, std::size_t* segment, double* u) const noexcept;
+  /// The batch form of locate(distance, cursor) inside the sub-interval the cursor keeps: for
+  /// k = begin, begin + 1, ... while first + k * step lies in it (and k < end), u[k - begin] as
+  /// locate would give it, bit for bit (the segment is cursor.segment). Returns how many; 0 when the
+  /// cursor keeps nothing of this table.
+  std::size_t locate_run(const DistanceCursor& cursor, double first, double step, std::size_t begin, std::size_t end,
+                         double* u) const noexcept;
   /// Segment i's curve as the cursor kept it, when the cursor last found a sub-interval of segment i
   /// of this table (then it is segment(i) itself); null otherwise.
   const BezierSegment* cursor_segment(const DistanceCursor& cursor, std::size_t i) const noexcept {

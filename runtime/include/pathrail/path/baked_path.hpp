@@ -99,8 +99,10 @@ class BakedPath {
   /// Position at a location (a step path gives the key being held; its final key at the very end).
   glm::dvec3 position(SegmentLocation at) const noexcept;
   /// Positions at `count` evenly spaced distances first + k * step, k = 0 .. count-1 (the batch form
-  /// of uniform-speed sampling): out[k] = position(locate_distance(first + k * step, &cursor)) with
-  /// one cursor through the batch, bit for bit. No allocation.
+  /// of uniform-speed sampling): position(locate_distance(first + k * step, &cursor)) with one cursor
+  /// through the batch, the locations bit for bit, the positions by Horner's rule on each segment's
+  /// power basis (within 1e-12 of the path's scale of de Casteljau; a segment's ends exactly).
+  /// About 3x faster than the single calls. No allocation.
   void positions_at_distances(double first, double step, std::size_t count, glm::dvec3* out) const noexcept;
   /// position(at) and unit_tangent(at), bit for bit, reading the segment through `cursor` when it
   /// located `at` (no table lookup then).
