@@ -33,6 +33,7 @@
 #include "fixtures/point_sets.hpp"
 #include "fixtures/quadrature_oracle.hpp"
 #include "kernels.hpp"
+#include "median_registry.hpp"
 #include "peers.hpp"
 #include "pathrail/path/batch_eval.hpp"
 #include "pathrail/path/path_builder.hpp"
@@ -68,22 +69,11 @@ class RecordingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.error_occurred) continue;
-      const double ns = run.GetAdjustedCPUTime() * time_unit_to_ns(run.time_unit);
+      const double ns = run.GetAdjustedCPUTime() * time_unit_ns(run.time_unit);
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") g_medians[run.run_name.str()] = ns;
       if (run.run_type == Run::RT_Iteration) g_singles[run.run_name.str()] = ns;
     }
     ConsoleReporter::ReportRuns(runs);
-  }
-
- private:
-  static double time_unit_to_ns(benchmark::TimeUnit unit) {
-    switch (unit) {
-      case benchmark::kNanosecond: return 1.0;
-      case benchmark::kMicrosecond: return 1e3;
-      case benchmark::kMillisecond: return 1e6;
-      case benchmark::kSecond: return 1e9;
-    }
-    return 1.0;
   }
 };
 

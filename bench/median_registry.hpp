@@ -12,6 +12,17 @@
 
 namespace pathrail_bench {
 
+/// Nanoseconds per unit of a Google Benchmark time unit.
+inline double time_unit_ns(benchmark::TimeUnit unit) {
+  switch (unit) {
+    case benchmark::kNanosecond: return 1.0;
+    case benchmark::kMicrosecond: return 1e3;
+    case benchmark::kMillisecond: return 1e6;
+    case benchmark::kSecond: return 1e9;
+  }
+  return 1.0;
+}
+
 struct Medians {
   std::map<std::string, double> items;  // name -> items per iteration
   std::map<std::string, double> time;   // name -> median ns per iteration
@@ -47,7 +58,7 @@ class MedianReporter : public benchmark::ConsoleReporter {
         const std::size_t at = name.find(suffix);
         if (at != std::string::npos) name.erase(at, suffix.size());
       }
-      const double scale = to_ns(run.time_unit);
+      const double scale = time_unit_ns(run.time_unit);
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       const bool single = run.run_type == Run::RT_Iteration && singles_allowed(name);
       if (!median && !single) continue;
@@ -60,15 +71,6 @@ class MedianReporter : public benchmark::ConsoleReporter {
 
  private:
   bool singles_allowed(const std::string& name) const { return medians_seen_.count(name) == 0; }
-  static double to_ns(benchmark::TimeUnit unit) {
-    switch (unit) {
-      case benchmark::kNanosecond: return 1.0;
-      case benchmark::kMicrosecond: return 1e3;
-      case benchmark::kMillisecond: return 1e6;
-      case benchmark::kSecond: return 1e9;
-    }
-    return 1.0;
-  }
   Medians* out_;
   std::map<std::string, bool> medians_seen_;
 };

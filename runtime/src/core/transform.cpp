@@ -4,14 +4,22 @@
 
 namespace pathrail {
 
-glm::dmat4 Transform::to_mat4() const noexcept {
-  glm::dmat4 m = glm::mat4_cast(rotation);
+namespace {
+
+// T * R * S, column-major, in the precision of the arguments.
+template <typename T>
+glm::mat<4, 4, T> trs(const glm::vec<3, T>& position, const glm::qua<T>& rotation, const glm::vec<3, T>& scale) {
+  glm::mat<4, 4, T> m = glm::mat4_cast(rotation);
   m[0] *= scale.x;
   m[1] *= scale.y;
   m[2] *= scale.z;
-  m[3] = glm::dvec4(position, 1.0);
+  m[3] = glm::vec<4, T>(position, T(1));
   return m;
 }
+
+}  // namespace
+
+glm::dmat4 Transform::to_mat4() const noexcept { return trs(position, rotation, scale); }
 
 glm::mat4 Transform::to_mat4f(const glm::dvec3& origin) const noexcept {
   glm::dmat4 m = to_mat4();
@@ -27,13 +35,6 @@ TransformF Transform::to_float(const glm::dvec3& origin) const noexcept {
   return f;
 }
 
-glm::mat4 TransformF::to_mat4() const noexcept {
-  glm::mat4 m = glm::mat4_cast(rotation);
-  m[0] *= scale.x;
-  m[1] *= scale.y;
-  m[2] *= scale.z;
-  m[3] = glm::vec4(position, 1.0f);
-  return m;
-}
+glm::mat4 TransformF::to_mat4() const noexcept { return trs(position, rotation, scale); }
 
 }  // namespace pathrail

@@ -511,13 +511,11 @@ void BakedRail::prefetch(const RailCursor& cursor) const noexcept {
   prefetch_object(path_.get());
   prefetch_object(frames_.table().get());
   prefetch_line(extras_.get());
-  // Each object's first and last byte: a 64-byte sub-interval, a 96-byte curve and a 72-byte frame
-  // sample can each straddle one more line than their size needs.
+  // Every line an object of `size` bytes at p touches (a 64-byte sub-interval, a 96-byte curve and
+  // a 72-byte frame sample each straddle one more line than their size needs when unaligned).
   const auto span = [](const void* p, std::size_t size) {
     if (!p) return;
-    prefetch_line(p);
-    prefetch_line(static_cast<const char*>(p) + 64);
-    if (size > 128) prefetch_line(static_cast<const char*>(p) + 128);
+    for (std::size_t at = 0; at < size; at += 64) prefetch_line(static_cast<const char*>(p) + at);
     prefetch_line(static_cast<const char*>(p) + size - 1);
   };
   span(cursor.distance.entry, 64);

@@ -24,7 +24,8 @@ class WorkerPool {
 
   /// Calls task(context, begin, end) for consecutive ranges of at most `grain` (>= 1) items that
   /// cover [0, count), on the workers and the calling thread, and returns when every range is done.
-  /// Runs from several threads at once take turns. No allocation.
+  /// Runs from several threads at once take turns; a task must not start a run on its own pool
+  /// (it would wait for itself). No allocation.
   void run(std::size_t count, std::size_t grain, void (*task)(const void* context, std::size_t begin, std::size_t end),
            const void* context);
 
