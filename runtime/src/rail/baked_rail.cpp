@@ -248,21 +248,26 @@ PATHRAIL_HOT_INLINE glm::dquat BakedRail::orientation(const Placement& p, const 
       if (has_tangent) {
         // Where the tangent is parallel to up, the rotation-minimizing frame's up is used (and only
         // there computed).
-        const glm::dvec3 up = has_perpendicular_up(tangent, x.up) ? perpendicular_up(tangent, x.up, x.up)
-                                                                  : perpendicular_up(tangent, x.up, rmf_normal());
+        glm::dvec3 up;
+        if (!perpendicular_up_of(tangent, x.up, &up)) up = perpendicular_up(tangent, x.up, rmf_normal());
         q = frame_rotation(tangent, up, axis);
       }
       break;
     case OrientationMode::kLookAt: {
       const glm::dvec3 aim = (target ? *target : x.target) - position;
       const double length = norm(aim);
-      // Looking at a point it stands on, the rail looks along its tangent instead.
-      glm::dvec3 forward = length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
+      // Looking at a point it stands on (|aim| <= 1e-12 max(1, |position|)), the rail looks along its
+      // tangent instead. Where |aim|^2 clears the threshold's square with room for rounding, |position|
+      // (a square root) is not needed to know it.
+      const double pp = detail::dot(position, position);
+      const bool clear = pp <= 1e280 && detail::dot(aim, aim) > 1.000001e-24 * std::max(1.0, pp);
+      glm::dvec3 forward = clear || length > 1e-12 * std::max(1.0, norm(position)) ? aim / length : tangent;
       if (forward == glm::dvec3(0.0)) break;
       // The rotation-minimizing frame's up where `up` is parallel to the aim (computed only there).
-      const glm::dvec3 fallback =
-          has_tangent && !has_perpendicular_up(forward, x.up) ? rmf_normal() : glm::dvec3(0, 0, 1);
-      q = frame_rotation(forward, perpendicular_up(forward, x.up, fallback), axis);
+      glm::dvec3 up;
+      if (!perpendicular_up_of(forward, x.up, &up))
+        up = perpendicular_up(forward, x.up, has_tangent ? rmf_normal() : glm::dvec3(0, 0, 1));
+      q = frame_rotation(forward, up, axis);
       break;
     }
     case OrientationMode::kKeys: {

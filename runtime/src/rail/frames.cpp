@@ -73,11 +73,15 @@ PATHRAIL_HOT_INLINE glm::dvec3 double_reflection(const glm::dvec3& x0, const glm
 
 namespace {
 
-// `v` made perpendicular to unit `forward` and normalized, into *out; false when (nearly) parallel.
-bool perpendicular_part(const glm::dvec3& forward, const glm::dvec3& v, glm::dvec3* out) noexcept {
+// `v` made perpendicular to unit `forward` and normalized, into *out; false when (nearly) parallel:
+// |p| <= 1e-9 max(|v|, 1e-300). Where |p|^2 clears that threshold's square with room to spare for
+// rounding, |v| (a square root) is not needed to know it.
+PATHRAIL_HOT_INLINE bool perpendicular_part(const glm::dvec3& forward, const glm::dvec3& v, glm::dvec3* out) noexcept {
   const glm::dvec3 p = v - dot(v, forward) * forward;
-  const double length = norm(p);
-  if (!(length > 1e-9 * std::max(norm(v), 1e-300))) return false;
+  const double pp = dot(p, p), vv = dot(v, v);
+  const bool clear = vv >= 1e-280 && vv <= 1e280 && pp > 1.000001e-18 * vv;
+  const double length = std::sqrt(pp);
+  if (!clear && !(length > 1e-9 * std::max(norm(v), 1e-300))) return false;
   *out = p / length;
   return true;
 }
@@ -87,6 +91,10 @@ bool perpendicular_part(const glm::dvec3& forward, const glm::dvec3& v, glm::dve
 bool has_perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint) noexcept {
   glm::dvec3 unused;
   return perpendicular_part(forward, hint, &unused);
+}
+
+bool perpendicular_up_of(const glm::dvec3& forward, const glm::dvec3& hint, glm::dvec3* up) noexcept {
+  return perpendicular_part(forward, hint, up);
 }
 
 glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, const glm::dvec3& fallback) noexcept {

@@ -186,5 +186,8 @@ glm::dvec3 perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint, c
 /// Whether perpendicular_up(forward, hint, ...) takes `hint` (it is not parallel to `forward`), so
 /// that a caller can skip computing a fallback it would not use.
 bool has_perpendicular_up(const glm::dvec3& forward, const glm::dvec3& hint) noexcept;
+/// Both at once: when `hint` is not parallel to `forward`, *up = perpendicular_up(forward, hint, ...)
+/// and true; otherwise false (*up untouched).
+bool perpendicular_up_of(const glm::dvec3& forward, const glm::dvec3& hint, glm::dvec3* up) noexcept;
 
 }  // namespace pathrail
