@@ -9,6 +9,7 @@ add_subdirectory(fixtures)
 add_library(pathrail_test_support STATIC support/test_main.cpp support/test_helpers.cpp)
 target_include_directories(pathrail_test_support PUBLIC support)
 target_link_libraries(pathrail_test_support PUBLIC pathrail_fixtures pathrail::runtime pathrail::tools doctest::doctest)
+pathrail_set_warnings(pathrail_test_support)
 
 # pathrail_add_test(NAME sources... [LIBS libs...]): one doctest executable per area, every case its
 # own ctest test, run from the tests/ folder so data paths are stable.
