@@ -1,5 +1,6 @@
 // pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]
 //                 [--format csv|json] [--velocity | --crossings] [-o OUT]
+// pathrail sample FILE [--rail NAME] --at-distance D,... [--format csv|json] [-o OUT]
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -14,7 +15,8 @@
 namespace pathrail::cli {
 
 int run_sample(const Argv& argv) {
-  const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o", "--up", "--unit-scale"},
+  const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o", "--up", "--unit-scale",
+                         "--at-distance"},
                   {"--velocity", "--crossings"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   if (args.has("--frames") && args.has("--duration")) usage_error("give --frames or --duration, not both");
@@ -41,7 +43,12 @@ int run_sample(const Argv& argv) {
 
   const std::string& filename = args.positional()[0];
   if (args.has("--crossings") && args.has("--velocity")) usage_error("give --crossings or --velocity, not both");
+  if (args.has("--at-distance")) {
+    for (const char* flag : {"--fps", "--start", "--frames", "--duration", "--velocity", "--crossings"})
+      if (args.has(flag)) usage_error(std::string("--at-distance places the rail without time: ") + flag + " does not apply");
+  }
   if (is_gltf_filename(filename)) {
+    if (args.has("--at-distance")) usage_error("--at-distance is for rail files");
     if (args.has("--crossings")) usage_error("--crossings is for rail files (glTF has no markers)");
     return sample_gltf(args, filename, fps, start, frames, duration, format);
   }
@@ -56,6 +63,17 @@ int run_sample(const Argv& argv) {
   const int index = set->find(chosen.name);
   const BakedRail& rail = set->rails()[static_cast<std::size_t>(index)];
 
+  if (auto v = args.value("--at-distance")) {
+    const std::vector<double> distances = parse_number_list(*v, "--at-distance");
+    for (double d : distances)
+      if (!std::isfinite(d)) usage_error("--at-distance: distances must be finite numbers");
+    if (rail.looks_at_rail())
+      input_error(filename + ": rail '" + chosen.name + "' looks at another rail, whose position depends on time: "
+                  "--at-distance cannot place it");
+    const Table table = distance_table(rail, distances);
+    emit(args.value("-o"), format == "csv" ? table.to_csv() : table.to_json());
+    return kExitOk;
+  }
   const double t0 = start.value_or(rail.start_time());
   if (args.has("--crossings")) {
     // Marker crossings instead of the frames (an extension), over the same frames.

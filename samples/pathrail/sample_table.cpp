@@ -18,23 +18,47 @@ long long frame_count(const BakedRail& rail, double fps, long long frames, std::
   return frames;
 }
 
+namespace {
+
+std::vector<std::string> pose_columns(const BakedRail& rail) {
+  std::vector<std::string> columns = {"frame", "time", "distance", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
+  if (rail.has_camera()) columns.push_back("yfov");
+  return columns;
+}
+
+std::vector<double> pose_row(const BakedRail& rail, long long k, const RailSample& s) {
+  const Transform& x = s.transform;
+  std::vector<double> row = {static_cast<double>(k), s.time,      s.distance,   x.position.x, x.position.y,
+                             x.position.z,            x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w,
+                             x.scale.x,               x.scale.y,    x.scale.z};
+  if (rail.has_camera()) row.push_back(s.yfov);
+  return row;
+}
+
+}  // namespace
+
+Table distance_table(const BakedRail& rail, const std::vector<double>& distances) {
+  Table table;
+  table.columns = pose_columns(rail);
+  RailCursor cursor;
+  for (std::size_t k = 0; k < distances.size(); ++k)
+    table.rows.push_back(pose_row(rail, static_cast<long long>(k), rail.sample_at_distance(distances[k], &cursor)));
+  return table;
+}
+
 Table sample_table(const RailSet& set, std::size_t index, double fps, double start, long long frames,
                    std::optional<double> duration, bool velocity) {
   const BakedRail& rail = set.rails()[index];
   frames = frame_count(rail, fps, frames, duration);
   Table table;
-  table.columns = {"frame", "time", "distance", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
-  if (rail.has_camera()) table.columns.push_back("yfov");
+  table.columns = pose_columns(rail);
   if (velocity) table.columns.insert(table.columns.end(), {"vx", "vy", "vz", "wx", "wy", "wz"});
   table.rows.reserve(static_cast<std::size_t>(frames));
   RailCursor cursor;
   for (long long k = 0; k < frames; ++k) {
     const double time = start + static_cast<double>(k) / fps;
     const RailSample s = set.sample(index, time, &cursor, velocity ? SampleFields::kVelocities : SampleFields::kTransform);
-    const Transform& x = s.transform;
-    std::vector<double> row = {static_cast<double>(k), time, s.distance, x.position.x, x.position.y, x.position.z,
-                               x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w, x.scale.x, x.scale.y, x.scale.z};
-    if (rail.has_camera()) row.push_back(s.yfov);
+    std::vector<double> row = pose_row(rail, k, s);
     if (velocity)
       row.insert(row.end(), {s.velocity.x, s.velocity.y, s.velocity.z, s.angular_velocity.x, s.angular_velocity.y,
                              s.angular_velocity.z});

@@ -22,6 +22,10 @@ long long frame_count(const BakedRail& rail, double fps, long long frames, std::
 Table sample_table(const RailSet& set, std::size_t rail, double fps, double start, long long frames,
                    std::optional<double> duration, bool velocity);
 
+/// `sample --at-distance`: row k is BakedRail::sample_at_distance(distances[k]) (time 0), the
+/// columns of sample_table() without velocities.
+Table distance_table(const BakedRail& rail, const std::vector<double>& distances);
+
 /// One marker crossing as `sample --crossings` prints it.
 struct CrossingRow {
   long long frame = 0;    ///< The frame the rail arrived at the marker by (crossed since frame - 1).

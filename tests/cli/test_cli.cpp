@@ -196,6 +196,44 @@ TEST_SUITE("CliSample") {
     CHECK(after.out.find(",3,8,-8,") != std::string::npos);
   }
 
+  TEST_CASE("sample --at-distance places the rail at distances: the timed frames' rows at their distance") {
+    const CliResult timed = run_cli("sample " + kDemo + " --rail camera --fps 30 --frames 4");
+    const CliResult placed = run_cli("sample " + kDemo + " --rail camera --at-distance 0,0.4");
+    REQUIRE(timed.exit_code == 0);
+    REQUIRE(placed.exit_code == 0);
+    CHECK(placed.out.substr(0, placed.out.find('\n')) == timed.out.substr(0, timed.out.find('\n')));
+    CHECK(count_lines(placed.out) == 3);
+    // Speed 4 units/s: the frame at t = 0.1 is at distance 0.4; the row at 0.4 is that frame's pose.
+    const std::string prefix = "\n3,0.1,0.4,";
+    const std::size_t at = timed.out.find(prefix);
+    REQUIRE(at != std::string::npos);
+    const std::size_t from = at + prefix.size();
+    const std::string pose = timed.out.substr(from, timed.out.find('\n', from) - from);  // px .. yfov
+    CHECK(placed.out.find("\n1,0,0.4," + pose + "\n") != std::string::npos);
+    CHECK(placed.out.find("\n0,0,0,0,2,10,") != std::string::npos);
+    // The camera's path is closed: distances wrap (100 is 100 - L, -5 is L - 5).
+    const CliResult wrapped = run_cli("sample " + kDemo + " --rail camera --at-distance -5,100 --format json");
+    REQUIRE(wrapped.exit_code == 0);
+    CHECK(wrapped.out.find("[0, 0, 53.06315202286238, ") != std::string::npos);
+    CHECK(wrapped.out.find("[1, 0, 41.93684797713762, ") != std::string::npos);
+    // The crane's is open: clamped to its ends, the last point (3, 8, -8).
+    const CliResult clamped = run_cli("sample " + kDemo + " --rail crane_camera --at-distance -5,0,1e9");
+    REQUIRE(clamped.exit_code == 0);
+    const std::size_t first = clamped.out.find('\n') + 1, second = clamped.out.find('\n', first) + 1;
+    const std::size_t third = clamped.out.find('\n', second) + 1;
+    CHECK(clamped.out.substr(first + 2, second - first - 2) == clamped.out.substr(second + 2, third - second - 2));
+    CHECK(clamped.out.find(",3,8,-8,", third) != std::string::npos);
+    // Usage: no time flags with it, numbers only; a rail looking at another rail is refused.
+    CHECK(run_cli("sample " + kDemo + " --rail camera --at-distance 1 --fps 30").exit_code == 2);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --at-distance 1 --velocity").exit_code == 2);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --at-distance 1,x").exit_code == 2);
+    CHECK(run_cli("sample " + kDemo + " --rail camera --at-distance inf").exit_code == 2);
+    const CliResult watcher =
+        run_cli("sample " + std::string(PATHRAIL_TEST_DATA) + "/rails/every_field.json --rail watcher --at-distance 1");
+    CHECK(watcher.exit_code == 1);
+    CHECK(watcher.err.find("looks at another rail") != std::string::npos);
+  }
+
   TEST_CASE("sample usage errors and choosing a rail") {
     CHECK(run_cli("sample " + kDemo + " --frames 3").exit_code == 1);  // two rails, none chosen
     CHECK(run_cli("sample " + kDemo + " --rail nope --frames 3").exit_code == 1);
