@@ -441,6 +441,16 @@ std::size_t ArcLengthTable::memory_bytes() const noexcept {
 
 namespace {
 
+// u at `distance` on sub-interval `entry`, which starts at absolute distance `start` and whose u
+// never passes `upper` (the next sub-interval's u0, or 1): its inverse map, clamped so u stays
+// monotone in distance. The one evaluation every lookup (with or without a cursor) makes.
+inline double subinterval_u(const detail::Subinterval& entry, double start, double upper, double distance) noexcept {
+  const double sigma = std::clamp((distance - start) * entry.inv_length, 0.0, 1.0);
+  const double* c = entry.c;
+  const double value = entry.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
+  return std::clamp(value, entry.u0, upper);
+}
+
 // What a lookup reads of one chunk: its entries, and the knot distances from its first segment on
 // (an entry's absolute start is its segment's knot distance plus its own relative start).
 struct ChunkView {
@@ -460,16 +470,11 @@ struct ChunkView {
   }
   void evaluate(std::size_t e, double distance, std::size_t* segment, double* u) const noexcept {
     const std::uint16_t local = chunk->entry_segment[e];
-    const detail::Subinterval& entry = chunk->entries[e];
     *segment = first_segment + local;
-    double sigma = (distance - (knots[local] + entry.start)) * entry.inv_length;
-    sigma = std::clamp(sigma, 0.0, 1.0);
-    const double* c = entry.c;
-    const double value = entry.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
     // Never past the next sub-interval's start (rounding), so u is monotone in distance.
     const bool last_of_segment = e + 1 == chunk->entries.size() || chunk->entry_segment[e + 1] != local;
     const double upper = last_of_segment ? 1.0 : chunk->entries[e + 1].u0;
-    *u = std::clamp(value, entry.u0, upper);
+    *u = subinterval_u(chunk->entries[e], start(e), upper, distance);
   }
 };
 
@@ -539,13 +544,8 @@ void ArcLengthTable::locate(double distance, DistanceCursor* cursor, std::size_t
   }
   // Still in the sub-interval the cursor keeps: ChunkView::evaluate on it, from the kept values.
   if (cursor->table == identity_ && distance >= cursor->lo && distance < cursor->hi) {
-    const detail::Subinterval& entry = *static_cast<const detail::Subinterval*>(cursor->entry);
     *segment = cursor->segment;
-    double sigma = (distance - cursor->lo) * entry.inv_length;
-    sigma = std::clamp(sigma, 0.0, 1.0);
-    const double* c = entry.c;
-    const double value = entry.u0 + sigma * (c[0] + sigma * (c[1] + sigma * (c[2] + sigma * (c[3] + sigma * c[4]))));
-    *u = std::clamp(value, entry.u0, cursor->upper);
+    *u = subinterval_u(*static_cast<const detail::Subinterval*>(cursor->entry), cursor->lo, cursor->upper, distance);
     return;
   }
   // The cursor's chunk still holds the distance when its entry starts at or before it and the next
@@ -576,15 +576,11 @@ std::size_t ArcLengthTable::locate_run(const DistanceCursor& cursor, double firs
   const detail::Subinterval& entry = *static_cast<const detail::Subinterval*>(cursor.entry);
   // locate's cursor path takes the kept sub-interval only inside (0, L) and inside its range.
   const double lo = std::max(cursor.lo, 0.0), hi = std::min(cursor.hi, total_);
-  const double c0 = entry.c[0], c1 = entry.c[1], c2 = entry.c[2], c3 = entry.c[3], c4 = entry.c[4];
-  const double u0 = entry.u0, inv = entry.inv_length, start = cursor.lo, upper = cursor.upper;
   std::size_t k = begin;
   for (; k < end; ++k) {
     const double distance = first + static_cast<double>(k) * step;
     if (!(distance > 0.0 && distance >= lo && distance < hi)) break;
-    const double sigma = std::clamp((distance - start) * inv, 0.0, 1.0);
-    const double value = u0 + sigma * (c0 + sigma * (c1 + sigma * (c2 + sigma * (c3 + sigma * c4))));
-    u[k - begin] = std::clamp(value, u0, upper);
+    u[k - begin] = subinterval_u(entry, cursor.lo, cursor.upper, distance);
   }
   return k - begin;
 }

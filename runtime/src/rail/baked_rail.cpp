@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/prefetch.hpp"
 #include "detail/quat_math.hpp"
 #include "detail/vec_math.hpp"
 #include "rail/rail_extras.hpp"
@@ -369,7 +370,7 @@ double up_turn_rate(const glm::dvec3& f, const glm::dvec3& fdot, const glm::dvec
 
 }  // namespace
 
-bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& velocity,
+bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& rail_velocity,
                                           const glm::dvec3* target, const glm::dvec3& target_velocity,
                                           glm::dvec3* out) const noexcept {
   const detail::RailExtras& x = extras();
@@ -378,7 +379,7 @@ bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, c
     return false;
   // d distance / d time along the path (signed: ping-pong's way back is negative), and the
   // tangent's turn dt/dtime = curvature vector * that rate.
-  const double rate = detail::dot(velocity, t);
+  const double rate = detail::dot(rail_velocity, t);
   // At a knot the curvature can jump (a path that is only C1 there): the turn is then the one of
   // the segment that starts at the knot, whichever way the rail runs (so it depends on the place).
   const SegmentDerivatives d = path().derivatives(p.at);
@@ -403,7 +404,7 @@ bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, c
       if (!(length > 1e-12 * std::max(1.0, norm(p.position)))) return false;
       f = aim / length;
       if (!has_perpendicular_up(f, x.up)) return false;
-      const glm::dvec3 aim_rate = target_velocity - velocity;
+      const glm::dvec3 aim_rate = target_velocity - rail_velocity;
       fdot = (aim_rate - detail::dot(aim_rate, f) * f) / length;
       about_forward = up_turn_rate(f, fdot, x.up);
       break;
@@ -413,34 +414,38 @@ bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, c
   if (has_roll_) about_forward += x.keys().roll.slope(p.distance) * rate;
   const glm::dvec3 w = detail::cross(f, fdot) + about_forward * f;
   if (!detail::finite3(w)) return false;
+  // A rail held still (whose target does not move) does not turn: exactly zero (the products above
+  // would give signed zeros).
   *out = m.moving || target_velocity != glm::dvec3(0.0) ? w : glm::dvec3(0.0);
   return true;
+}
+
+glm::dvec3 BakedRail::velocity(const Motion& m, const Placement& p) const noexcept {
+  if (timing_mode_ != TimingMode::kKeys) return p.tangent * p.speed;
+  return m.moving ? path().evaluate_time(path().start_time() + m.tau).d1 * m.direction : glm::dvec3(0.0);
 }
 
 RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
                                   const BakedRail* target_rail, SampleFields fields) const noexcept {
   const Motion m = motion(time);
   const Placement p = place(m, cursor);
-  glm::dvec3 rail_target(0.0);
+  // A target rail is placed once: its position aims the rail, its velocity turns it.
+  Motion target_motion;
+  Placement target_place;
   if (target_rail) {
-    rail_target = target_rail->position_at(time);
-    target = &rail_target;
+    target_motion = target_rail->motion(time);
+    target_place = target_rail->place(target_motion, nullptr);
+    target = &target_place.position;
   }
   RailSample s;
   s.time = time;
   fill_pose(p, target, &s);
   if (fields == SampleFields::kTransform) return s;
-  glm::dvec3 velocity(0.0);
-  if (timing_mode_ == TimingMode::kKeys) {
-    if (m.moving) velocity = path().evaluate_time(path().start_time() + m.tau).d1 * m.direction;
-  } else {
-    velocity = p.tangent * p.speed;
-  }
-  if (has_fields(fields, SampleFields::kVelocity)) s.velocity = velocity;
+  const glm::dvec3 v = velocity(m, p);
+  if (has_fields(fields, SampleFields::kVelocity)) s.velocity = v;
   if (has_fields(fields, SampleFields::kAngularVelocity) && std::isfinite(time)) {
-    const glm::dvec3 target_velocity =
-        target_rail ? target_rail->sample(time, nullptr, nullptr, SampleFields::kVelocity).velocity : glm::dvec3(0.0);
-    if (!analytic_angular_velocity(m, p, velocity, target, target_velocity, &s.angular_velocity))
+    const glm::dvec3 target_velocity = target_rail ? target_rail->velocity(target_motion, target_place) : glm::dvec3(0.0);
+    if (!analytic_angular_velocity(m, p, v, target, target_velocity, &s.angular_velocity))
       s.angular_velocity = angular_velocity(time, m, target_rail ? nullptr : target, target_rail);
   }
   return s;
@@ -494,39 +499,16 @@ RailSample BakedRail::sample_at_ratio(double ratio, RailCursor* cursor, const gl
   return sample_at_distance(ratio * path().length(), cursor, target_position);
 }
 
-namespace {
-
-inline void prefetch_line(const void* p) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  if (p) __builtin_prefetch(p);
-#else
-  (void)p;
-#endif
-}
-
-// Every cache line of an object.
-template <typename T>
-inline void prefetch_object(const T* object) noexcept {
-  for (std::size_t at = 0; object && at < sizeof(T); at += 64) prefetch_line(reinterpret_cast<const char*>(object) + at);
-}
-
-}  // namespace
-
 void BakedRail::prefetch(const RailCursor& cursor) const noexcept {
-  prefetch_object(path_.get());
-  prefetch_object(frames_.table().get());
-  prefetch_line(extras_.get());
-  // Every line an object of `size` bytes at p touches (a 64-byte sub-interval, a 96-byte curve and
-  // a 72-byte frame sample each straddle one more line than their size needs when unaligned).
-  const auto span = [](const void* p, std::size_t size) {
-    if (!p) return;
-    for (std::size_t at = 0; at < size; at += 64) prefetch_line(static_cast<const char*>(p) + at);
-    prefetch_line(static_cast<const char*>(p) + size - 1);
-  };
-  span(cursor.distance.entry, 64);
-  span(cursor.distance.curve, 96);
-  span(cursor.frames.last, 72);
-  prefetch_line(cursor.frames.odd);
+  // The objects the sample reads, then what the cursor kept: a 64-byte sub-interval, a 96-byte
+  // curve, a 72-byte frame sample and its mirror parity.
+  detail::prefetch_object(path_.get());
+  detail::prefetch_object(frames_.table().get());
+  detail::prefetch_line(extras_.get());
+  detail::prefetch_span(cursor.distance.entry, 64);
+  detail::prefetch_span(cursor.distance.curve, sizeof(BezierSegment));
+  detail::prefetch_span(cursor.frames.last, 72);
+  detail::prefetch_line(cursor.frames.odd);
 }
 
 glm::dvec3 BakedRail::position_at(double time) const noexcept { return place(motion(time), nullptr).position; }

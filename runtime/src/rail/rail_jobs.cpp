@@ -1,18 +1,10 @@
 #include "pathrail/rail/rail_jobs.hpp"
 
+#include "detail/prefetch.hpp"
+
 namespace pathrail {
 
 namespace {
-
-// The two cache lines of a rail's core (128 bytes), a step before BakedRail::prefetch reads them.
-inline void prefetch_object(const BakedRail* rail) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(rail);
-  __builtin_prefetch(reinterpret_cast<const char*>(rail) + 64);
-#else
-  (void)rail;
-#endif
-}
 
 void store(const TransformArraysF& soa, std::size_t k, const TransformF& t) noexcept {
   soa.px[k] = t.position.x;
@@ -45,7 +37,8 @@ void RailTransformsJob::run(std::size_t begin, std::size_t end) const noexcept {
   constexpr std::size_t kAhead = 8;
   auto rail_at = [this](std::size_t k) -> const BakedRail& { return set ? set->rails()[first + k] : *rails[k]; };
   for (std::size_t k = begin; k < end; ++k) {
-    if (k + 2 * kAhead < end) prefetch_object(&rail_at(k + 2 * kAhead));
+    // The rail's own core a step before BakedRail::prefetch reads it.
+    if (k + 2 * kAhead < end) detail::prefetch_object(&rail_at(k + 2 * kAhead));
     if (cursors && k + kAhead < end) rail_at(k + kAhead).prefetch(cursors[k + kAhead]);
     RailCursor* cursor = cursors ? &cursors[k] : nullptr;
     const Transform t = set ? set->transform_at(first + k, time, cursor) : rails[k]->transform_at(time, cursor);

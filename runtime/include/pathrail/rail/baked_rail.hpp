@@ -185,13 +185,14 @@ class BakedRail {
   double follow_travel(double time) const noexcept;  // travel() of a kFollow rail
   Placement place(const Motion& m, RailCursor* cursor) const noexcept;
   Placement place_at_distance(double distance, RailCursor* cursor) const noexcept;
+  glm::dvec3 velocity(const Motion& m, const Placement& p) const noexcept;  // world units per second
   // The transform and camera values of a placement (the part of a sample every field set has).
   void fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
   // The angular velocity in closed form (rmf, tangent, look-at); false where the frame has none
   // there (then angular_velocity's finite difference). `target_velocity` is the look-at target's.
-  bool analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& velocity,
+  bool analytic_angular_velocity(const Motion& m, const Placement& p, const glm::dvec3& rail_velocity,
                                  const glm::dvec3* target, const glm::dvec3& target_velocity,
                                  glm::dvec3* out) const noexcept;
   RailSample sample_impl(double time, RailCursor* cursor, const glm::dvec3* target, const BakedRail* target_rail,
