@@ -37,6 +37,7 @@ add_library(pathrail_runtime
   src/rail/key_anchors.cpp
   src/rail/rail_batch.cpp
   src/rail/rail_jobs.cpp
+  src/rail/time_channels.cpp
 )
 add_library(pathrail::runtime ALIAS pathrail_runtime)
 set_target_properties(pathrail_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME pathrail_runtime)

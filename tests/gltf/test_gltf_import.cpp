@@ -195,10 +195,11 @@ TEST_CASE("an animated node converts to a rail of the matching kind") {
       CHECK_VEC3_NEAR(got.transform.position, glm::dvec3(want[0], want[1], want[2]), 1e-9);
     }
   }
-  // Rotation only: keys orientation on a standing path.
+  // Rotation only: a rotation channel on a standing path.
   Result<GltfRail> rot = gltf_node_to_rail(doc, 5, 7);
   REQUIRE(rot.ok());
-  CHECK(rot->rail.orientation.mode == OrientationMode::kKeys);
+  CHECK(rot->rail.channels.rotation.times == doc.animations[5].samplers[0].times);
+  CHECK(rot->path.points.size() == 1);
   Result<BakedRail> baked = build_rail(rot->rail, rot->path);
   REQUIRE(baked.ok());
   const GltfSampler& s = doc.animations[5].samplers[0];

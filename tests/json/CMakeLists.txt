@@ -3,5 +3,5 @@
 pathrail_add_test(test_json test_json_roundtrip.cpp test_json_errors.cpp test_json_limits.cpp
                   test_json_files.cpp test_json_catalogue.cpp
                   test_rail_validate.cpp test_json_profile_timing.cpp test_json_follow_timing.cpp
-                  test_import_plumbing.cpp json_test_helpers.cpp LIBS pathrail::json pathrail::import)
+                  test_import_plumbing.cpp test_json_channels.cpp json_test_helpers.cpp LIBS pathrail::json pathrail::import)
 target_include_directories(test_json PRIVATE ${PROJECT_SOURCE_DIR}/importers/common/include)

@@ -76,6 +76,18 @@ struct Diff {
       value(w + ".second", a[i].second, b[i].second);
     }
   }
+  void channels(const std::string& where, const RailChannels& a, const RailChannels& b) {
+    const std::pair<const char*, const TimeChannel RailChannels::*> list[] = {
+        {"rotation", &RailChannels::rotation}, {"scale", &RailChannels::scale}, {"yfov", &RailChannels::yfov},
+        {"znear", &RailChannels::znear},       {"zfar", &RailChannels::zfar}};
+    for (const auto& [name, member] : list) {
+      const TimeChannel& x = a.*member;
+      const TimeChannel& y = b.*member;
+      same(where + "." + name + ".interpolation", x.interpolation, y.interpolation);
+      nums(where + "." + name + ".times", x.times, y.times);
+      nums(where + "." + name + ".values", x.values, y.values);
+    }
+  }
   void markers(const std::string& where, const std::vector<RailMarker>& a, const std::vector<RailMarker>& b) {
     if (a.size() != b.size()) return note(where, "sizes " + std::to_string(a.size()) + " vs " + std::to_string(b.size()));
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -163,6 +175,7 @@ void compare_rail(Diff& d, const std::string& w, const RawRail& a, const RawRail
   d.num(w + ".camera.zfar", a.camera.zfar, b.camera.zfar);
   d.keys(w + ".camera.yfov_keys", a.camera.yfov_keys, a.camera.yfov_anchors, b.camera.yfov_keys, b.camera.yfov_anchors);
   d.markers(w + ".markers", a.markers, b.markers);
+  d.channels(w + ".channels", a.channels, b.channels);
 }
 
 glm::dquat random_unit_quat(Random& rng) {

@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -238,7 +239,11 @@ Status keyed_translation(const RailExport& rx, TranslationKeys* keys) {
   const std::vector<double>& knots = path.knots();
   const SegmentView seg = path.segments();
   const std::size_t n = seg.size();
-  for (double k : knots) keys->times.push_back(rx.start() + (k - knots.front()));
+  // With time-keyed channels the motion may begin before the path's first key: the path's key
+  // times are then placed on the channels' clock.
+  const bool channels = rx.rail.channels().any();
+  for (double k : knots)
+    keys->times.push_back(channels ? rx.rail.channel_origin() + k : rx.start() + (k - knots.front()));
   if (path.kind() == PathKind::kStep) {
     keys->interpolation = "STEP";
     for (std::size_t k = 0; k < keys->times.size(); ++k)
@@ -333,6 +338,78 @@ Status sample_frames(const RailExport& rx, FrameKeys* f) {
 
 double f32(double v) { return static_cast<double>(static_cast<float>(v)); }
 
+// What a time-keyed channel holds, for its conversion to glTF's frame.
+enum class ChannelKind { kRotation, kScale, kCameraAngle, kCameraDistance };
+
+// One element (value or tangent) of a time-keyed channel in glTF's frame: app_to_gltf is linear in
+// a rotation's components and in a scale's, so tangents convert as values do; camera distances are
+// divided by the unit scale, angles kept.
+void element_to_gltf(const RailExport& rx, ChannelKind kind, const double* in, double* out) {
+  Transform t;
+  switch (kind) {
+    case ChannelKind::kRotation: {
+      t.rotation = glm::dquat(in[3], in[0], in[1], in[2]);
+      const glm::dquat q = app_to_gltf(t, rx.options.up_axis, rx.options.unit_scale).rotation;
+      out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+      return;
+    }
+    case ChannelKind::kScale: {
+      t.scale = glm::dvec3(in[0], in[1], in[2]);
+      const glm::dvec3 v = app_to_gltf(t, rx.options.up_axis, rx.options.unit_scale).scale;
+      out[0] = v.x, out[1] = v.y, out[2] = v.z;
+      return;
+    }
+    case ChannelKind::kCameraAngle: out[0] = in[0]; return;
+    case ChannelKind::kCameraDistance: out[0] = in[0] / rx.options.unit_scale; return;
+  }
+}
+
+// A time-keyed channel written as it is: its key times (on the rail's clock), its interpolation,
+// its values and tangents; the sampler glTF players run is then the rail's own.
+Status write_time_channel(const RailExport& rx, const TimeChannel& ch, ChannelKind kind, const char* name, json target,
+                          ExportDoc* out) {
+  const std::size_t components = kind == ChannelKind::kRotation ? 4 : kind == ChannelKind::kScale ? 3 : 1;
+  const std::string where = rx.where + "/channels/" + name;
+  std::vector<double> times;
+  for (double t : ch.times) times.push_back(rx.rail.channel_origin() + t);
+  std::vector<float> times32, values;
+  if (Status s = times_to_f32(times, where + "/times", &times32); !s) return s;
+  for (std::size_t e = 0; e * components < ch.values.size(); ++e) {
+    double converted[4];
+    element_to_gltf(rx, kind, ch.values.data() + e * components, converted);
+    for (std::size_t i = 0; i < components; ++i) {
+      float f = 0.0f;
+      if (Status s = to_f32(converted[i], where + "/values", &f); !s) return s;
+      values.push_back(f);
+    }
+  }
+  const char* type = components == 4 ? "VEC4" : components == 3 ? "VEC3" : "SCALAR";
+  const int input = out->buffer.add(times32, "SCALAR", times32.size(), true);
+  const int output = out->buffer.add(values, type, values.size() / components, false);
+  out->add_channel(input, output, key_interpolation_name(ch.interpolation), std::move(target));
+  return Status();
+}
+
+json camera_pointer(std::size_t camera, const char* property) {
+  const std::string pointer = "/cameras/" + std::to_string(camera) + "/perspective/" + property;
+  return {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}};
+}
+
+// The camera's time-keyed channels (yfov, znear, zfar) through KHR_animation_pointer.
+Status write_camera_channels(const RailExport& rx, std::size_t camera, ExportDoc* out) {
+  const RailChannels& c = rx.rail.channels();
+  const std::tuple<const TimeChannel*, ChannelKind, const char*> list[] = {
+      {&c.yfov, ChannelKind::kCameraAngle, "yfov"},
+      {&c.znear, ChannelKind::kCameraDistance, "znear"},
+      {&c.zfar, ChannelKind::kCameraDistance, "zfar"}};
+  for (const auto& [ch, kind, name] : list) {
+    if (ch->empty()) continue;
+    if (Status s = write_time_channel(rx, *ch, kind, name, camera_pointer(camera, name), out); !s) return s;
+    out->uses_pointer = true;
+  }
+  return Status();
+}
+
 // A perspective camera with the first frame's values (a finite zfar), and its yfov channel through
 // KHR_animation_pointer when the yfov changes.
 Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, json* node, ExportDoc* out) {
@@ -349,25 +426,33 @@ Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, j
                             {"znear", static_cast<double>(zn)},
                             {"zfar", static_cast<double>(zf)}}}});
   (*node)["camera"] = camera_index;
-  if (f.yfov_changes) {
+  if (Status st = write_camera_channels(rx, camera_index, out); !st) return st;
+  if (f.yfov_changes && rx.rail.channels().yfov.empty()) {
     const int output = out->buffer.add(f.yfovs, "SCALAR", f.yfovs.size(), false);
-    const std::string pointer = "/cameras/" + std::to_string(camera_index) + "/perspective/yfov";
-    out->add_channel(frame_input, output, "LINEAR",
-                     {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}});
+    out->add_channel(frame_input, output, "LINEAR", camera_pointer(camera_index, "yfov"));
     out->uses_pointer = true;
   }
   return Status();
 }
 
-// Rotation, scale (when some frame is not (1, 1, 1)) and yfov at the frame rate (LINEAR), the
-// node's rest values and its camera.
+// Rotation, scale (when some frame is not (1, 1, 1)) and yfov at the frame rate (LINEAR), or the
+// rail's time-keyed channels as they are; the node's rest values and its camera.
 Status write_frame_channels(const RailExport& rx, int node_index, json* node, ExportDoc* out) {
   FrameKeys f;
   if (Status s = sample_frames(rx, &f); !s) return s;
+  const RailChannels& channels = rx.rail.channels();
   const int frame_input = out->buffer.add(f.times, "SCALAR", f.times.size(), true);
-  const int rotation_output = out->buffer.add(f.rotations, "VEC4", f.rotations.size() / 4, false);
-  out->add_channel(frame_input, rotation_output, "LINEAR", node_target(node_index, "rotation"));
-  if (f.scaled) {
+  if (!channels.rotation.empty()) {
+    json target = node_target(node_index, "rotation");
+    if (Status s = write_time_channel(rx, channels.rotation, ChannelKind::kRotation, "rotation", target, out); !s) return s;
+  } else {
+    const int rotation_output = out->buffer.add(f.rotations, "VEC4", f.rotations.size() / 4, false);
+    out->add_channel(frame_input, rotation_output, "LINEAR", node_target(node_index, "rotation"));
+  }
+  if (!channels.scale.empty()) {
+    json target = node_target(node_index, "scale");
+    if (Status s = write_time_channel(rx, channels.scale, ChannelKind::kScale, "scale", target, out); !s) return s;
+  } else if (f.scaled) {
     const int output = out->buffer.add(f.scales, "VEC3", f.scales.size() / 3, false);
     out->add_channel(frame_input, output, "LINEAR", node_target(node_index, "scale"));
   }

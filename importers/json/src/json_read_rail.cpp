@@ -387,7 +387,74 @@ Status Reader::read_rail(const Json& v, const std::string& pointer, RawRail* rai
   if (const Json* markers = find_field(v, "markers")) {
     if (Status s = read_markers(*markers, child(pointer, "markers"), &rail->markers); !s.ok()) return s;
   }
-  return unknown_fields(v, pointer, {"name", "path", "timing", "wrap", "orientation", "roll", "scale", "camera", "markers"});
+  if (const Json* channels = find_field(v, "channels")) {
+    if (Status s = read_channels(*channels, child(pointer, "channels"), &rail->channels); !s.ok()) return s;
+  }
+  return unknown_fields(v, pointer,
+                        {"name", "path", "timing", "wrap", "orientation", "roll", "scale", "camera", "markers", "channels"});
+}
+
+// Version 2: time-keyed channels, each {interpolation, times, values[, in_tangents, out_tangents]}.
+Status Reader::read_channels(const Json& v, const std::string& pointer, RailChannels* out) {
+  if (version_ < 2) {
+    return Status(ErrorCode::kUnsupported, pointer, "time-keyed channels need rail file version 2 (\"pathrail\": 2)");
+  }
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  const std::tuple<const char*, std::size_t, TimeChannel*> channels[] = {
+      {"rotation", 4, &out->rotation}, {"scale", 3, &out->scale}, {"yfov", 1, &out->yfov},
+      {"znear", 1, &out->znear},       {"zfar", 1, &out->zfar}};
+  for (const auto& [name, components, channel] : channels) {
+    if (const Json* c = find_field(v, name)) {
+      if (Status s = read_channel(*c, child(pointer, name), components, channel); !s.ok()) return s;
+    }
+  }
+  return unknown_fields(v, pointer, {"rotation", "scale", "yfov", "znear", "zfar"});
+}
+
+// Values are numbers (one component) or arrays of `components` numbers; CUBICSPLINE also needs
+// in_tangents and out_tangents, one per key, stored glTF's way (in, value, out per key).
+Status Reader::read_channel(const Json& v, const std::string& pointer, std::size_t components, TimeChannel* out) {
+  if (Status s = expect_object(v, pointer); !s.ok()) return s;
+  if (const Json* interpolation = find_field(v, "interpolation")) {
+    std::string name;
+    if (Status s = get_string(*interpolation, child(pointer, "interpolation"), &name); !s.ok()) return s;
+    if (!parse_key_interpolation(name, &out->interpolation))
+      return unknown_value(child(pointer, "interpolation"), "interpolation", name, "STEP, LINEAR or CUBICSPLINE");
+  }
+  const Json* times = find_field(v, "times");
+  if (!times) return missing(pointer, "times");
+  if (Status s = read_number_list(*times, child(pointer, "times"), &out->times); !s.ok()) return s;
+  if (out->times.empty()) return Status(ErrorCode::kTooFewPoints, child(pointer, "times"), "a channel needs at least one key");
+  const bool cubic = out->interpolation == KeyInterpolation::kCubicSpline;
+  const char* const lists[] = {"in_tangents", "values", "out_tangents"};
+  std::vector<double> element[3];
+  for (int l = 0; l < 3; ++l) {
+    const bool used = cubic || l == 1;
+    const Json* list = find_field(v, lists[l]);
+    if (!used) continue;
+    if (!list) return missing(pointer, lists[l]);
+    const std::string at = child(pointer, lists[l]);
+    if (Status s = check_array(*list, at, options_.max_points_per_path, lists[l]); !s.ok()) return s;
+    if (list->size() != out->times.size()) {
+      return Status(ErrorCode::kBadCount, at, std::to_string(list->size()) + " " + lists[l] + " for " +
+                                                  std::to_string(out->times.size()) + " key times");
+    }
+    element[l].resize(list->size() * components);
+    for (std::size_t k = 0; k < list->size(); ++k) {
+      double* e = element[l].data() + k * components;
+      const Status s = components == 1 ? get_number((*list)[k], child(at, k), e)
+                                       : get_numbers((*list)[k], child(at, k), components, e);
+      if (!s.ok()) return s;
+    }
+  }
+  for (std::size_t k = 0; k < out->times.size(); ++k) {
+    for (int l = cubic ? 0 : 1; l < (cubic ? 3 : 2); ++l) {
+      const double* e = element[l].data() + k * components;
+      out->values.insert(out->values.end(), e, e + components);
+    }
+  }
+  return unknown_fields(v, pointer, cubic ? std::initializer_list<const char*>{"interpolation", "times", "values", "in_tangents", "out_tangents"}
+                                          : std::initializer_list<const char*>{"interpolation", "times", "values"});
 }
 
 }  // namespace pathrail::json_reader

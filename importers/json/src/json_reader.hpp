@@ -110,6 +110,8 @@ class Reader {
   Status read_markers(const Json& v, const std::string& pointer, std::vector<RailMarker>* out);
   Status read_marker(const Json& m, const std::string& item, RailMarker* marker);
   Status read_rail(const Json& v, const std::string& pointer, RawRail* rail);
+  Status read_channels(const Json& v, const std::string& pointer, RailChannels* out);
+  Status read_channel(const Json& v, const std::string& pointer, std::size_t components, TimeChannel* out);
 
   const JsonReadOptions& options_;
   /// The file's format version ("pathrail"), read first: version-2 syntax is refused in a version-1 file.

@@ -9,6 +9,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -30,7 +31,8 @@ bool same_bits(const glm::dvec3& a, const glm::dvec3& b) {
   return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
 }
 
-// Version 2 features (docs/rail-file.md): keys placed by knot or ratio, markers placed by ratio.
+// Version 2 features (docs/rail-file.md): keys placed by knot or ratio, markers placed by ratio,
+// time-keyed channels.
 // Only what is written counts (a camera's keys only with the camera, a marker's ratio only
 // without a key).
 bool needs_version_2(const RawRail& r) {
@@ -38,7 +40,7 @@ bool needs_version_2(const RawRail& r) {
   if (r.has_camera && uses_path_anchors(r.camera.yfov_anchors)) return true;
   for (const RailMarker& m : r.markers)
     if (!m.key && m.ratio) return true;
-  return false;
+  return r.channels.any();
 }
 
 // A file is written as version 1 unless it uses a version-2 feature, so that version-1 readers
@@ -410,6 +412,57 @@ class Writer {
         markers.push_back(std::move(marker));
       }
       (*out)["markers"] = std::move(markers);
+    }
+    if (r.channels.any()) {
+      Json channels = Json::object();
+      if (Status s = time_channels(r.channels, child(pointer, "channels"), &channels); !s.ok()) return s;
+      (*out)["channels"] = std::move(channels);
+    }
+    return Status();
+  }
+
+  static Status time_channels(const RailChannels& c, const std::string& pointer, Json* out) {
+    const std::tuple<const char*, std::size_t, const TimeChannel*> channels[] = {
+        {"rotation", 4, &c.rotation}, {"scale", 3, &c.scale}, {"yfov", 1, &c.yfov}, {"znear", 1, &c.znear}, {"zfar", 1, &c.zfar}};
+    for (const auto& [name, components, channel] : channels) {
+      if (channel->empty()) continue;
+      Json j = Json::object();
+      if (Status s = time_channel(*channel, components, child(pointer, name), &j); !s.ok()) return s;
+      (*out)[name] = std::move(j);
+    }
+    return Status();
+  }
+
+  // {interpolation, times, values[, in_tangents, out_tangents]}: glTF's in, value, out per key
+  // split into three lists.
+  static Status time_channel(const TimeChannel& ch, std::size_t components, const std::string& pointer, Json* out) {
+    (*out)["interpolation"] = key_interpolation_name(ch.interpolation);
+    Json times = Json::array();
+    for (std::size_t k = 0; k < ch.times.size(); ++k) {
+      Json n;
+      if (Status s = number(ch.times[k], child(child(pointer, "times"), k), &n); !s.ok()) return s;
+      times.push_back(n);
+    }
+    (*out)["times"] = std::move(times);
+    const std::size_t per_key = ch.elements_per_key();
+    if (ch.values.size() != ch.times.size() * per_key * components)
+      return Status(ErrorCode::kBadCount, child(pointer, "values"), "values do not match the key times");
+    const char* const lists[] = {"in_tangents", "values", "out_tangents"};
+    for (std::size_t l = 0; l < 3; ++l) {
+      if (per_key == 1 && l != 1) continue;
+      const std::string at = child(pointer, lists[l]);
+      Json list = Json::array();
+      for (std::size_t k = 0; k < ch.times.size(); ++k) {
+        const double* e = ch.values.data() + (k * per_key + (per_key == 3 ? l : 0)) * components;
+        Json element = Json::array();
+        for (std::size_t i = 0; i < components; ++i) {
+          Json n;
+          if (Status s = number(e[i], components == 1 ? child(at, k) : child(child(at, k), i), &n); !s.ok()) return s;
+          element.push_back(n);
+        }
+        list.push_back(components == 1 ? element[0] : std::move(element));
+      }
+      (*out)[lists[l]] = std::move(list);
     }
     return Status();
   }

@@ -34,7 +34,8 @@ const FollowTrack kNoFollowTrack;  // the track of a rail without follow timing
 static_assert(sizeof(void*) != 8 || sizeof(std::string) != 32 || sizeof(BakedRail) <= 128,
               "a baked rail's core grew past 128 bytes");
 
-BakedRail::BakedRail() noexcept = default;
+BakedRail::BakedRail() noexcept
+    : has_roll_(false), has_scale_(false), has_yfov_keys_(false), has_camera_(false), has_channels_(false) {}
 BakedRail::BakedRail(BakedRail&&) noexcept = default;
 BakedRail& BakedRail::operator=(BakedRail&&) noexcept = default;
 BakedRail::~BakedRail() = default;
@@ -166,6 +167,19 @@ CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std:
   return crossed_travel(travel(t0), travel(t1), out, capacity);
 }
 
+const RailChannels& BakedRail::channels() const noexcept { return extras().keys().channels; }
+
+double BakedRail::channel_origin() const noexcept {
+  if (has_channels_) return start_ - extras().keys().channel_clock;
+  if (timing_mode_ == TimingMode::kKeys) return start_ - path().start_time();
+  if (timing_mode_ == TimingMode::kDistanceKeys) return start_ - extras().timing().key_offset;
+  return start_;
+}
+
+PATHRAIL_HOT_INLINE double BakedRail::path_clock() const noexcept {
+  return has_channels_ ? extras().keys().channel_clock : path().start_time();
+}
+
 PATHRAIL_HOT_INLINE BakedRail::Motion BakedRail::motion(double time) const noexcept {
   Motion m;
   m.tau = wrap_time(time, &m.direction);
@@ -174,6 +188,9 @@ PATHRAIL_HOT_INLINE BakedRail::Motion BakedRail::motion(double time) const noexc
   const double local = time - start_;
   m.moving = duration_ > 0.0 && std::isfinite(local) &&
              (wrap_ != WrapMode::kClamp || (local >= 0.0 && local <= duration_));
+  // Channels hold their own end keys on a clamp rail (as glTF's samplers do), so they see the
+  // time unclamped; on loop and ping-pong the wrapped time.
+  m.channel_time = wrap_ == WrapMode::kClamp ? local : m.tau;
   return m;
 }
 
@@ -181,14 +198,18 @@ PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailC
   const double tau = m.tau;
   Placement p;
   p.frames = cursor ? &cursor->frames : nullptr;
+  p.channel_time = m.channel_time;
   const double L = path().length();
   double rate = 0.0;
   switch (timing_mode_) {
     case TimingMode::kKeys: {
-      p.at = path().locate_time(path().start_time() + tau);
+      // With time-keyed channels the motion can begin before the path's first key time.
+      const double path_time = path_clock() + tau;
+      p.at = path().locate_time(path_time);
       // A closed path locates its end time at its start; the distance there is L (the end), as
       // the other timings give.
-      p.distance = path().closed() && duration_ > 0.0 && tau >= duration_ ? L : path().distance_of(p.at);
+      const bool at_end = has_channels_ ? path_time >= path().end_time() : tau >= duration_;
+      p.distance = path().closed() && duration_ > 0.0 && at_end ? L : path().distance_of(p.at);
       p.speed = 0.0;  // the sampler takes the velocity from the path's time derivative
       p.position = path().position(p.at);
       p.tangent = path().unit_tangent(p.at);
@@ -236,6 +257,8 @@ PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailC
 PATHRAIL_HOT_INLINE glm::dquat BakedRail::orientation(const Placement& p, const glm::dvec3* target) const noexcept {
   const ForwardAxis axis = forward_;
   const detail::RailExtras& x = extras();
+  if (has_channels_ && !x.keys().channels.rotation.empty())
+    return x.keys().channels.rotation_at(x.keys().channel_clock + p.channel_time);
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
   const glm::dvec3& position = p.position;
   const glm::dvec3& tangent = p.tangent;
@@ -304,6 +327,7 @@ glm::dvec3 BakedRail::angular_velocity(double time, const Motion& m, const glm::
   auto rotation = [&](double dtau, double dt) {
     Motion shifted = m;
     shifted.tau = m.tau + dtau;
+    shifted.channel_time = m.channel_time + dtau;
     const Placement p = place(shifted, nullptr);
     if (target_rail) {
       const glm::dvec3 moving_target = target_rail->position_at(time + dt);
@@ -353,6 +377,18 @@ PATHRAIL_HOT_INLINE void BakedRail::fill_pose(const Placement& p, const glm::dve
   s->yfov = has_yfov_keys_ ? x.keys().yfov.value(p.distance) : x.yfov_value;
   s->znear = x.znear;
   s->zfar = x.zfar;
+  if (has_channels_) apply_channels(p.channel_time, &s->transform, s);
+}
+
+void BakedRail::apply_channels(double channel_time, Transform* transform, RailSample* s) const noexcept {
+  const detail::KeyExtras& keys = extras().keys();
+  const RailChannels& ch = keys.channels;
+  const double t = keys.channel_clock + channel_time;
+  if (!ch.scale.empty()) transform->scale = ch.scale_at(t);
+  if (!s) return;
+  if (!ch.yfov.empty()) s->yfov = ch.yfov_at(t);
+  if (!ch.znear.empty()) s->znear = ch.znear_at(t);
+  if (!ch.zfar.empty()) s->zfar = ch.zfar_at(t);
 }
 
 namespace {
@@ -377,6 +413,7 @@ bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, c
   const glm::dvec3& t = p.tangent;
   if (orientation_mode_ == OrientationMode::kKeys || t == glm::dvec3(0.0) || path().kind() == PathKind::kStep)
     return false;
+  if (has_channels_ && !x.keys().channels.rotation.empty()) return false;  // a central difference of the channel
   // d distance / d time along the path (signed: ping-pong's way back is negative), and the
   // tangent's turn dt/dtime = curvature vector * that rate.
   const double rate = detail::dot(rail_velocity, t);
@@ -422,7 +459,10 @@ bool BakedRail::analytic_angular_velocity(const Motion& m, const Placement& p, c
 
 glm::dvec3 BakedRail::velocity(const Motion& m, const Placement& p) const noexcept {
   if (timing_mode_ != TimingMode::kKeys) return p.tangent * p.speed;
-  return m.moving ? path().evaluate_time(path().start_time() + m.tau).d1 * m.direction : glm::dvec3(0.0);
+  const double path_time = path_clock() + m.tau;
+  // Before the path's first key or after its last (motion the time-keyed channels extend), still.
+  if (has_channels_ && (path_time < path().start_time() || path_time > path().end_time())) return glm::dvec3(0.0);
+  return m.moving ? path().evaluate_time(path_time).d1 * m.direction : glm::dvec3(0.0);
 }
 
 RailSample BakedRail::sample_impl(double time, RailCursor* cursor, const glm::dvec3* target,
@@ -462,6 +502,7 @@ Transform BakedRail::transform_at(double time, RailCursor* cursor, const glm::dv
   t.position = p.position;
   t.rotation = orientation(p, target_position);
   if (has_scale_) t.scale = extras().keys().scale.value(p.distance);
+  if (has_channels_) apply_channels(p.channel_time, &t, nullptr);
   return t;
 }
 

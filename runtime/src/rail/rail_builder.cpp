@@ -59,7 +59,9 @@ class RailBuilderAccess {
     if (raw.orientation.mode == OrientationMode::kLookAt && !raw.orientation.target_rail.empty()) rail.target_rail_ = -2;
     auto extras = std::make_unique<detail::RailExtras>();
     if (!(s = bake_timing(raw.timing, follow_target, &rail, extras.get()))) return s;
-    if (uses_frames(raw.orientation.mode)) {
+    if (!(s = bake_time_channels(raw, &rail, extras.get()))) return s;
+    // A rotation channel is the orientation: no frames are needed.
+    if (uses_frames(raw.orientation.mode) && raw.channels.rotation.empty()) {
       if (!frames) frames = make_frame_table(*rail.path_);
       rail.frames_ = RailFrames(std::move(frames), *rail.path_, raw.orientation.up);
     } else {
@@ -93,7 +95,30 @@ class RailBuilderAccess {
     const bool camera_values = raw.camera.yfov != defaults.yfov || raw.camera.znear != defaults.znear ||
                                raw.camera.zfar != defaults.zfar;
     return !plain_timing || raw.orientation.mode != OrientationMode::kRmf || !raw.roll.empty() || !raw.scale.empty() ||
-           raw.has_camera || camera_values || !raw.markers.empty();
+           raw.has_camera || camera_values || !raw.markers.empty() || raw.channels.any();
+  }
+
+  // Time-keyed channels, on the clock of the timing's own keys: the path's key times for `keys`
+  // timing (whose motion then spans the channels' keys as well as the path's, as a glTF
+  // animation's clock spans all its samplers), the distance keys' for `distance-keys`, the
+  // motion's start for the others.
+  static Status bake_time_channels(const RawRail& raw, BakedRail* rail, detail::RailExtras* x) {
+    if (!raw.channels.any()) return Status();
+    detail::KeyExtras& keys = x->keys_to_fill();
+    keys.channels = raw.channels;
+    rail->has_channels_ = true;
+    if (raw.timing.mode == TimingMode::kDistanceKeys) keys.channel_clock = raw.timing.distance_keys.front().first;
+    if (raw.timing.mode != TimingMode::kKeys) return Status();
+    double first = 0.0, last = 0.0;
+    raw.channels.key_span(&first, &last);
+    const BakedPath& path = *rail->path_;
+    const double begin = std::min(first, path.start_time()), end = std::max(last, path.end_time());
+    if (!std::isfinite(end - begin))
+      return Status(ErrorCode::kOutOfRange, "channels", "the channels' and the path's key times span more than a double holds");
+    keys.channel_clock = begin;
+    rail->start_ = begin + raw.timing.start;
+    rail->duration_ = end - begin;
+    return Status();
   }
 
   // Start, duration and what maps time to distance, by the timing mode, over the rail's path.

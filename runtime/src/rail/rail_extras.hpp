@@ -3,7 +3,7 @@
 // core and nothing else: the orientation's up and target, the camera, the timing's ease, distance
 // keys and whole-path curves (a `profile`
 // timing's speed profile, a `follow` timing's auto-dolly track, built through the motion area),
-// the rotation keys, the key curves and the markers.
+// the rotation keys, the key curves, the markers and the time-keyed channels.
 // Built by the rail builder, read by the rail's sampling. Private to the runtime.
 #pragma once
 
@@ -18,6 +18,7 @@
 #include "pathrail/rail/curves_1d.hpp"
 #include "pathrail/rail/markers.hpp"
 #include "pathrail/rail/raw_rail.hpp"
+#include "pathrail/rail/time_channels.hpp"
 
 namespace pathrail::detail {
 
@@ -39,6 +40,8 @@ struct KeyExtras {
   KeyCurve<glm::dvec3> scale;
   KeyCurve<double> yfov;
   MarkerSet markers;
+  RailChannels channels;        // time-keyed rotation, scale and camera channels
+  double channel_clock = 0.0;   // channel time at motion time 0 (the timing's key clock)
 };
 
 // The small values (up, target, camera) inline, the timing's data and the keys each behind a

@@ -414,6 +414,30 @@ bool parse_ease_name(const std::string& name, Ease* out) noexcept {
   return false;
 }
 
+namespace {
+
+// Time-keyed channels: each valid, and none with the key list or orientation it replaces.
+Status check_channels(const RawRail& rail) {
+  const RailChannels& ch = rail.channels;
+  if (Status s = ch.validate(); !s.ok()) return s;
+  if (!ch.rotation.empty() && rail.orientation.mode != OrientationMode::kRmf)
+    return Status(ErrorCode::kUnsupported, "channels/rotation",
+                  "a rotation channel is the rail's orientation: not with an `orientation` object");
+  if (!ch.rotation.empty() && !rail.roll.empty())
+    return Status(ErrorCode::kUnsupported, "channels/rotation", "a rotation channel is the rail's orientation: not with `roll`");
+  if (!ch.scale.empty() && !rail.scale.empty())
+    return Status(ErrorCode::kUnsupported, "channels/scale", "a scale channel replaces `scale` keys: not both");
+  if (!ch.yfov.empty() && !rail.camera.yfov_keys.empty())
+    return Status(ErrorCode::kUnsupported, "channels/yfov", "a yfov channel replaces the camera's yfov keys: not both");
+  const char* camera_channel = !ch.yfov.empty() ? "channels/yfov" : !ch.znear.empty() ? "channels/znear"
+                               : !ch.zfar.empty() ? "channels/zfar" : nullptr;
+  if (camera_channel && !rail.has_camera)
+    return Status(ErrorCode::kMissingField, camera_channel, "a camera channel needs the rail's `camera` object");
+  return Status();
+}
+
+}  // namespace
+
 Status RawRail::validate() const {
   if (name.empty()) return Status(ErrorCode::kMissingField, "name", "a rail needs a non-empty name");
   if (path.empty()) return Status(ErrorCode::kMissingField, "path", "a rail needs the name of its path");
@@ -427,7 +451,7 @@ Status RawRail::validate() const {
   for (std::size_t i = 0; i < markers.size(); ++i) {
     if (Status s = check_marker(markers[i], i); !s.ok()) return s;
   }
-  return Status();
+  return check_channels(*this);
 }
 
 }  // namespace pathrail

@@ -84,6 +84,12 @@ class BakedRail {
   /// When the motion begins, and how long it lasts (seconds): T of the rail file format.
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
+  /// The time-keyed channels (rail file `channels`; all empty when the rail has none).
+  const RailChannels& channels() const noexcept;
+  /// The rail time at which channel time 0 falls: a channel key at time k plays at rail time
+  /// channel_origin() + k (on a clamp rail; loop and ping-pong rails repeat the motion's span).
+  /// Under `keys` timing, path key times are on the same clock.
+  double channel_origin() const noexcept;
   /// Index of the rail a look-at `target_rail` names, within the set it was built in; -1 if none.
   int target_rail_index() const noexcept { return target_rail_ >= 0 ? target_rail_ : -1; }
   /// Whether the rail looks at another rail (look-at with a `target_rail`), built in a set or not:
@@ -172,6 +178,7 @@ class BakedRail {
     double tau = 0.0;        // motion time in [0, T] (wrap_time)
     double direction = 1.0;  // +1, or -1 on ping-pong's way back
     bool moving = false;     // inside the motion (not held by clamp) at a finite time
+    double channel_time = 0.0;  // time less the motion's start: unwrapped on clamp, else tau
   };
   struct Placement {
     SegmentLocation at;
@@ -180,14 +187,20 @@ class BakedRail {
     glm::dvec3 position{0.0};  // of `at`, evaluated once for every channel
     glm::dvec3 tangent{0.0};   // unit tangent at `at` (zero on a path that never moves)
     FrameCursor* frames = nullptr;  // the caller's frame cursor, if any
+    double channel_time = 0.0;  // Motion::channel_time (0 when placed by distance)
   };
   Motion motion(double time) const noexcept;
+  // `keys` timing: the path time at motion time 0 (before the path's first key when time-keyed
+  // channels begin earlier).
+  double path_clock() const noexcept;
   double follow_travel(double time) const noexcept;  // travel() of a kFollow rail
   Placement place(const Motion& m, RailCursor* cursor) const noexcept;
   Placement place_at_distance(double distance, RailCursor* cursor) const noexcept;
   glm::dvec3 velocity(const Motion& m, const Placement& p) const noexcept;  // world units per second
   // The transform and camera values of a placement (the part of a sample every field set has).
   void fill_pose(const Placement& p, const glm::dvec3* target, RailSample* s) const noexcept;
+  // The time-keyed scale (into *transform) and camera channels (into *s, when given).
+  void apply_channels(double channel_time, Transform* transform, RailSample* s) const noexcept;
   glm::dquat orientation(const Placement& p, const glm::dvec3* target) const noexcept;
   glm::dvec3 angular_velocity(double time, const Motion& m, const glm::dvec3* target, const BakedRail* target_rail) const noexcept;
   // The angular velocity in closed form (rmf, tangent, look-at); false where the frame has none
@@ -215,7 +228,9 @@ class BakedRail {
   WrapMode wrap_ = WrapMode::kClamp;
   OrientationMode orientation_mode_ = OrientationMode::kRmf;
   ForwardAxis forward_ = ForwardAxis::kNegZ;
-  bool has_roll_ = false, has_scale_ = false, has_yfov_keys_ = false, has_camera_ = false;
+  // One byte of flags keeps the core at 128 B.
+  bool has_roll_ : 1, has_scale_ : 1, has_yfov_keys_ : 1, has_camera_ : 1;
+  bool has_channels_ : 1;  // time-keyed channels (in extras_)
   // What only some rails have (an ease, distance keys, profile and follow curves, an up or target,
   // rotation keys, roll, scale and yfov curves, the camera, markers), held behind a pointer that is
   // null for a rail with none of it (rmf orientation, speed or keys timing, no keys, no camera).

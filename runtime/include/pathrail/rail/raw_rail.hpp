@@ -16,6 +16,7 @@
 
 #include "pathrail/core/status.hpp"
 #include "pathrail/rail/rail_modes.hpp"
+#include "pathrail/rail/time_channels.hpp"
 
 namespace pathrail {
 
@@ -149,6 +150,14 @@ struct RawRail {
   bool has_camera = false;  ///< True when the rail has a `camera` object (the sampler then outputs yfov).
   RailCamera camera;
   std::vector<RailMarker> markers;  ///< Optional, in file order (extension; see RailMarker).
+  /// Time-keyed rotation, scale and camera channels (rail file version 2; time_channels.hpp). A
+  /// present channel overrides what the rail's other fields give: rotation the orientation (then
+  /// no `orientation` object and no roll), scale the (1, 1, 1) default (not with `scale` keys),
+  /// yfov/znear/zfar the camera's values (a camera needed; yfov not with yfov keys). Sampled at
+  /// the rail's time less its timing's `start`, on the clock of the path's key times for `keys`
+  /// timing and from the motion's start for the other timings; on a loop or ping-pong rail at the
+  /// wrapped time. Under `keys` timing the rail's motion spans the channels' keys too.
+  RailChannels channels;
 
   /// Checks every rule that does not need the path, in this order (first failure returned; the
   /// location is relative to the rail, e.g. "timing/speed", "roll/3/0"):
@@ -178,7 +187,11 @@ struct RawRail {
   ///  6. markers: a non-empty name (kMissingField at "markers/I/name"); not both key and ratio
   ///     (kUnsupported at "markers/I/ratio"); a ratio finite and in [0, 1] ("markers/I/ratio");
   ///     else, without a key, a finite distance (kNotFinite) >= 0 (kOutOfRange at
-  ///     "markers/I/distance").
+  ///     "markers/I/distance");
+  ///  7. channels: RailChannels::validate(), then kUnsupported for a rotation
+  ///     channel with an orientation other than rmf or with roll, a scale channel with scale keys,
+  ///     a yfov channel with yfov keys, and kMissingField for a camera channel without has_camera,
+  ///     at "channels/<name>".
   /// Fields that do not belong to the modes in use (e.g. `speed` in kKeys timing) are not checked.
   /// The path-dependent rules (distances <= L, one rotation per knot, step paths, knot anchors
   /// at knots that exist, the order of keys placed by knot or ratio) are in
