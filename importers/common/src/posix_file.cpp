@@ -125,54 +125,93 @@ void sync_folder(const std::string& folder) {
   }
 }
 
-// Fills the temporary `fd` (named temp_name) and renames it onto filename; on failure the
-// temporary is closed and unlinked.
-Status fill_and_rename(int fd, const std::string& temp_name, const std::string& filename, std::string_view bytes) {
-  auto fail = [&](const char* what, int err) {
-    ::close(fd);
-    ::unlink(temp_name.c_str());
-    return io_error(what, filename, err);
-  };
+// Where the temporary goes: next to the target, so that rename() stays within one file system.
+struct TargetName {
+  std::string folder;  // for sync_folder
+  std::string pattern; // for mkostemp
+};
+Status target_name(const std::string& filename, TargetName* out) {
+  if (filename.empty()) return Status(ErrorCode::kIoError, "", "cannot write a file with an empty name");
+  const std::size_t slash = filename.find_last_of('/');
+  const std::string base = slash == std::string::npos ? filename : filename.substr(slash + 1);
+  if (base.empty()) return Status(ErrorCode::kIoError, "", "cannot write " + filename + ": it names a folder");
+  out->folder = slash == std::string::npos ? std::string(".") : filename.substr(0, slash + 1);
+  out->pattern = (slash == std::string::npos ? std::string() : out->folder) + "." + base + ".tmp.XXXXXX";
+  return Status();
+}
 
-  // Keep the permissions of the file being replaced; a new file gets rw-r--r--.
+}  // namespace
+
+AtomicFileWriter::~AtomicFileWriter() { abort(); }
+
+void AtomicFileWriter::abort() noexcept {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temp_.c_str());
+  fd_ = -1;
+}
+
+Status AtomicFileWriter::fail(const char* what, int err) {
+  abort();
+  return io_error(what, filename_, err);
+}
+
+Status AtomicFileWriter::open(const std::string& filename) {
+  abort();
+  filename_ = filename;
+  TargetName name;
+  if (Status s = target_name(filename, &name); !s.ok()) return s;
+  folder_ = name.folder;
+  std::vector<char> temp(name.pattern.begin(), name.pattern.end());
+  temp.push_back('\0');
+  const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
+  if (fd < 0) return io_error("cannot create a temporary file to write", filename, errno);
+  fd_ = fd;
+  temp_ = temp.data();
+  // Keep the permissions of the file being replaced; a new file gets rw-r--r--. A folder in the
+  // way is found now, before anything is written.
   mode_t mode = 0644;
   struct stat old {};
   if (::stat(filename.c_str(), &old) == 0) {
     if (S_ISDIR(old.st_mode)) return fail("cannot replace the folder", EISDIR);
     mode = old.st_mode & 07777;
   }
-  if (::fchmod(fd, mode) != 0) return fail("cannot set permissions to write", errno);
-  if (const int err = write_all(fd, bytes); err != 0) return fail("cannot write", err);
-  if (::fsync(fd) != 0) return fail("cannot flush", errno);
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(temp_name.c_str());
-    return io_error("cannot close", filename, err);
-  }
-  if (::rename(temp_name.c_str(), filename.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(temp_name.c_str());
-    return io_error("cannot rename the temporary file onto", filename, err);
-  }
+  if (::fchmod(fd_, mode) != 0) return fail("cannot set permissions to write", errno);
   return Status();
 }
 
-Status write_atomic(const std::string& filename, std::string_view bytes) {
-  if (filename.empty()) return Status(ErrorCode::kIoError, "", "cannot write a file with an empty name");
-  const std::size_t slash = filename.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? std::string(".") : filename.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? filename : filename.substr(slash + 1);
-  if (base.empty()) return Status(ErrorCode::kIoError, "", "cannot write " + filename + ": it names a folder");
-
-  // The temporary sits next to the target so that rename() stays within one file system.
-  std::string pattern = (slash == std::string::npos ? std::string() : folder) + "." + base + ".tmp.XXXXXX";
-  std::vector<char> temp(pattern.begin(), pattern.end());
-  temp.push_back('\0');
-  const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
-  if (fd < 0) return io_error("cannot create a temporary file to write", filename, errno);
-  if (Status s = fill_and_rename(fd, std::string(temp.data()), filename, bytes); !s.ok()) return s;
-  sync_folder(folder);
+Status AtomicFileWriter::write(std::string_view bytes) {
+  if (fd_ < 0) return Status(ErrorCode::kIoError, "", "cannot write " + filename_ + ": the file is not open");
+  if (const int err = write_all(fd_, bytes); err != 0) return fail("cannot write", err);
   return Status();
+}
+
+Status AtomicFileWriter::commit() {
+  if (fd_ < 0) return Status(ErrorCode::kIoError, "", "cannot write " + filename_ + ": the file is not open");
+  if (::fsync(fd_) != 0) return fail("cannot flush", errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(temp_.c_str());
+    return io_error("cannot close", filename_, err);
+  }
+  if (::rename(temp_.c_str(), filename_.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(temp_.c_str());
+    return io_error("cannot rename the temporary file onto", filename_, err);
+  }
+  sync_folder(folder_);
+  return Status();
+}
+
+namespace {
+
+Status write_atomic(const std::string& filename, std::string_view bytes) {
+  AtomicFileWriter writer;
+  if (Status s = writer.open(filename); !s.ok()) return s;
+  if (Status s = writer.write(bytes); !s.ok()) return s;
+  return writer.commit();
 }
 
 }  // namespace

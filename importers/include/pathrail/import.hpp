@@ -47,4 +47,30 @@ struct ImportReport {
 /// The operating-system calls are in one file (importers/common/src/posix_file.cpp).
 Status write_file_atomic(const std::string& filename, std::string_view bytes);
 
+/// write_file_atomic for output produced piece by piece (too large to hold whole): open() creates
+/// the temporary next to `filename` (and refuses a folder there), write() appends, commit() flushes
+/// it to disk and renames it over the target. Until commit() succeeds the old target is untouched;
+/// an uncommitted writer removes its temporary when destroyed (or on abort()). Errors are kIoError
+/// with write_file_atomic's messages; after one, the writer is closed. Never throws from its calls
+/// but open (which may allocate names). Not copyable.
+class AtomicFileWriter {
+ public:
+  AtomicFileWriter() = default;
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+
+  Status open(const std::string& filename);
+  Status write(std::string_view bytes);
+  Status commit();
+  /// Closes and removes the temporary (nothing when not open).
+  void abort() noexcept;
+  bool is_open() const noexcept { return fd_ >= 0; }
+
+ private:
+  Status fail(const char* what, int err);
+  int fd_ = -1;
+  std::string filename_, temp_, folder_;
+};
+
 }  // namespace pathrail
