@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -70,8 +71,12 @@ int pieces_needed(const BezierSegment& s, const FlattenOptions& o) {
 // Explicit stack instead of recursion. A piece that breaks a rule is cut by de Casteljau into k
 // equal pieces (k from pieces_needed), each tested again; pieces narrower than 2^-max_depth in u
 // are accepted as they are.
-bool flatten_into(const BezierSegment& segment, const FlattenOptions& o, double u0, double u1,
-                  std::vector<glm::dvec3>* out, std::vector<double>* us) {
+// The result of flatten_into: every rule met, the depth cap hit somewhere, or the vertex budget
+// reached (the work stopped there).
+enum class Flattened { kMet, kCapped, kOverBudget };
+
+Flattened flatten_into(const BezierSegment& segment, const FlattenOptions& o, double u0, double u1,
+                       std::vector<glm::dvec3>* out, std::vector<double>* us) {
   struct Item {
     BezierSegment s;
     double a, b;
@@ -92,6 +97,7 @@ bool flatten_into(const BezierSegment& segment, const FlattenOptions& o, double 
     }
     if (k > 1) k = static_cast<int>(std::min<double>(k, std::floor(width / min_width)));
     if (k <= 1) {
+      if (out->size() >= o.max_points) return Flattened::kOverBudget;
       out->push_back(item.s.p[3]);
       if (us) us->push_back(item.b);
       continue;
@@ -110,7 +116,12 @@ bool flatten_into(const BezierSegment& segment, const FlattenOptions& o, double 
     }
     for (std::size_t j = pieces.size(); j-- > 0;) stack.push_back(pieces[j]);
   }
-  return met;
+  return met ? Flattened::kMet : Flattened::kCapped;
+}
+
+Status over_budget(std::size_t max_points) {
+  return Status(ErrorCode::kLimitExceeded, "max_points",
+                "the polyline needs more than " + std::to_string(max_points) + " vertices (the budget, max_points)");
 }
 
 }  // namespace
@@ -142,7 +153,7 @@ double flatness(const BezierSegment& s) noexcept {
 bool flatten_segment(const BezierSegment& segment, const FlattenOptions& options, std::vector<glm::dvec3>* out,
                      std::vector<double>* us) {
   PATHRAIL_ASSERT(validate_flatten_options(options).ok(), "flatten_segment: invalid options");
-  return flatten_into(segment, options, 0.0, 1.0, out, us);
+  return flatten_into(segment, options, 0.0, 1.0, out, us) == Flattened::kMet;
 }
 
 Status validate_flatten_options(const FlattenOptions& o) {
@@ -171,6 +182,7 @@ Result<Polyline> flatten_path(const BakedPath& path, const FlattenOptions& optio
   if (!st) return st;
   st = check_drawable(path);
   if (!st) return st;
+  if (options.max_points < 1) return over_budget(options.max_points);
   Polyline line;
   line.points.push_back(path.segments().front().p[0]);
   line.params.push_back(0.0);
@@ -178,7 +190,9 @@ Result<Polyline> flatten_path(const BakedPath& path, const FlattenOptions& optio
   for (std::size_t i = 0; i < path.segment_count(); ++i) {
     us.clear();
     const std::size_t first = line.points.size();
-    if (!flatten_into(path.segments()[i], options, 0.0, 1.0, &line.points, &us)) line.rules_met = false;
+    const Flattened f = flatten_into(path.segments()[i], options, 0.0, 1.0, &line.points, &us);
+    if (f == Flattened::kOverBudget) return over_budget(options.max_points);
+    if (f == Flattened::kCapped) line.rules_met = false;
     for (std::size_t k = 0; k < us.size(); ++k) line.params.push_back(static_cast<double>(i) + us[k]);
     PATHRAIL_ASSERT(line.points.size() == first + us.size(), "flatten: one parameter per vertex");
   }
@@ -193,11 +207,24 @@ std::size_t uniform_steps_for_tolerance(const BezierSegment& s, double tolerance
   return std::max<std::size_t>(1, static_cast<std::size_t>(steps));
 }
 
-Result<Polyline> flatten_path_uniform(const BakedPath& path, double tolerance) {
+std::size_t uniform_point_count(const BakedPath& path, double tolerance) noexcept {
+  if (path.kind() == PathKind::kStep || path.segment_count() == 0) return 0;
+  std::size_t count = 1;
+  for (std::size_t i = 0; i < path.segment_count(); ++i) {
+    const std::size_t steps = uniform_steps_for_tolerance(path.segments()[i], tolerance);
+    if (steps > SIZE_MAX - count) return SIZE_MAX;
+    count += steps;
+  }
+  return count;
+}
+
+Result<Polyline> flatten_path_uniform(const BakedPath& path, double tolerance, std::size_t max_points) {
   if (!std::isfinite(tolerance) || !(tolerance > 0.0))
     return Status(ErrorCode::kOutOfRange, "tolerance", "the tolerance must be a finite number > 0");
   Status st = check_drawable(path);
   if (!st) return st;
+  // Segments x steps (each step up to 1e9) is made only when it fits the budget.
+  if (uniform_point_count(path, tolerance) > max_points) return over_budget(max_points);
   Polyline line;
   line.points.push_back(path.segments().front().p[0]);
   line.params.push_back(0.0);

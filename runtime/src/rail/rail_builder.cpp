@@ -2,6 +2,8 @@
 #include "pathrail/rail/rail_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -24,6 +26,14 @@ using detail::quat_exp;
 using detail::quat_log;
 using detail::TimingExtras;
 
+// A whole count as digits (counts here may pass 2^64 as doubles: then in exponent form).
+std::string count_text(double v) {
+  if (v >= 0.0 && v < 1e18) return std::to_string(static_cast<unsigned long long>(v));
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
 ProfileLimits profile_limits(const RailTiming& timing) {
   ProfileLimits limits;
   limits.max_speed = timing.max_speed;
@@ -44,7 +54,7 @@ class RailBuilderAccess {
   // built (null for other timings).
   static Result<BakedRail> build(const RawRail& raw, std::shared_ptr<const BakedPath> path,
                                  std::shared_ptr<const RotationMinimizingFrames> frames,
-                                 const BakedRail* follow_target = nullptr) {
+                                 const BakedRail* follow_target = nullptr, const BuildOptions& options = {}) {
     Status s = raw.validate();
     if (!s) return s;
     if (!(s = validate_rail_against_path(raw, *path))) return s;
@@ -58,7 +68,7 @@ class RailBuilderAccess {
     // A target rail is resolved to its index by the set (set_target); built alone, it is named only.
     if (raw.orientation.mode == OrientationMode::kLookAt && !raw.orientation.target_rail.empty()) rail.target_rail_ = -2;
     auto extras = std::make_unique<detail::RailExtras>();
-    if (!(s = bake_timing(raw.timing, follow_target, &rail, extras.get()))) return s;
+    if (!(s = bake_timing(raw.timing, follow_target, options, &rail, extras.get()))) return s;
     if (uses_frames(raw.orientation.mode)) {
       if (!frames) frames = make_frame_table(*rail.path_);
       rail.frames_ = RailFrames(std::move(frames), *rail.path_, raw.orientation.up);
@@ -97,8 +107,8 @@ class RailBuilderAccess {
   }
 
   // Start, duration and what maps time to distance, by the timing mode, over the rail's path.
-  static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail,
-                            detail::RailExtras* x) {
+  static Status bake_timing(const RailTiming& timing, const BakedRail* follow_target, const BuildOptions& options,
+                            BakedRail* rail, detail::RailExtras* x) {
     const BakedPath& path = *rail->path_;
     switch (timing.mode) {
       case TimingMode::kKeys:
@@ -125,7 +135,7 @@ class RailBuilderAccess {
       }
         break;
       case TimingMode::kProfile: return bake_profile_timing(timing, rail, x);
-      case TimingMode::kFollow: return bake_follow_timing(timing, follow_target, rail, x);
+      case TimingMode::kFollow: return bake_follow_timing(timing, follow_target, options, rail, x);
     }
     return Status();
   }
@@ -142,12 +152,13 @@ class RailBuilderAccess {
 
   // Extension: an auto-dolly simulated over the target's motion, at the target's times, so the
   // rail moves exactly while its target does.
-  static Status bake_follow_timing(const RailTiming& timing, const BakedRail* follow_target, BakedRail* rail,
-                                   detail::RailExtras* x) {
+  static Status bake_follow_timing(const RailTiming& timing, const BakedRail* follow_target,
+                                   const BuildOptions& options, BakedRail* rail, detail::RailExtras* x) {
     if (!follow_target) {
       return Status(ErrorCode::kUnsupported, "timing/target_rail",
                     "follow timing needs the rail it follows: build the rails together (build_rail_set)");
     }
+    if (Status s = check_follow_work(timing, *follow_target, *rail->path_, options); !s) return s;
     AutoDollyOptions dolly;
     dolly.smoothing_time = timing.smoothing_time;
     if (timing.has_max_speed) dolly.max_speed = timing.max_speed;
@@ -161,6 +172,24 @@ class RailBuilderAccess {
     rail->start_ = target->start_time();
     rail->duration_ = target->duration();
     return Status();
+  }
+
+  // Each bake sample runs a tracker search that may visit every segment of the path (a jump), so
+  // the cost is samples x segments: refused before the simulation when over the budget. A sample
+  // count over the track's own cap is left to bake_follow_track, which names that cap.
+  static Status check_follow_work(const RailTiming& timing, const BakedRail& target, const BakedPath& path,
+                                  const BuildOptions& options) {
+    const double steps = target.duration() * timing.rate;
+    if (!(steps <= static_cast<double>(kMaxFollowTrackSamples))) return Status();
+    const double samples = std::floor(steps) + 2.0;
+    const double segments = std::max(1.0, static_cast<double>(path.segment_count()));
+    const double work = samples * segments;
+    if (work <= options.max_follow_work) return Status();
+    return Status(ErrorCode::kLimitExceeded, "timing/rate",
+                  "a follow rail bakes " + count_text(samples) + " samples (rate x duration) on a path of " +
+                      count_text(segments) + " segments: " + count_text(work) +
+                      " tracker steps, more than the budget of " + count_text(options.max_follow_work) +
+                      " (max_follow_work)");
   }
 
   // Roll, scale and the camera; key distances wrap with the period L on a closed path. Knot and
@@ -251,7 +280,8 @@ Result<BakedRail> build_rail(const RawRail& rail, const RawPath& path, const Bui
   if (!s) return s;
   Result<BakedPath> built = build_path(path, options);
   if (!built) return built.status();
-  return RailBuilderAccess::build(rail, std::make_shared<const BakedPath>(std::move(built).value()), nullptr);
+  return RailBuilderAccess::build(rail, std::make_shared<const BakedPath>(std::move(built).value()), nullptr, nullptr,
+                                  options);
 }
 
 Result<BakedRail> build_rail(const RawRail& rail, std::shared_ptr<const BakedPath> path,
@@ -357,8 +387,36 @@ class PathCache {
   std::unordered_map<std::string, std::size_t> index_;
 };
 
+// Every rail bakes or reads tables that grow with its path's segments, so rails x segments is what
+// a set costs: refused before any path is baked when over the budget. Rails naming no path count
+// nothing here (that error is reported where the build meets them).
+Status check_rail_segments(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
+                           const std::vector<bool>& needed, const BuildOptions& options) {
+  std::unordered_map<std::string, std::size_t> segments;
+  for (const RawPath& p : paths) segments[p.name] = p.segment_count();  // the last of a repeated name, as PathCache
+  double total = 0.0, most = 0.0, least = -1.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < rails.size(); ++i) {
+    if (!needed[i]) continue;
+    const auto it = segments.find(rails[i].path);
+    if (it == segments.end()) continue;
+    const double n = static_cast<double>(it->second);
+    total += n;
+    most = std::max(most, n);
+    least = least < 0.0 ? n : std::min(least, n);
+    ++count;
+  }
+  if (total <= static_cast<double>(options.max_rail_segments)) return Status();
+  const std::string each = least == most ? count_text(most) : "up to " + count_text(most);
+  return Status(ErrorCode::kLimitExceeded, "/rails",
+                std::to_string(count) + " rails x " + each + " segments = " + count_text(total) +
+                    " rail segments, more than the budget of " + count_text(static_cast<double>(options.max_rail_segments)) +
+                    " (max_rail_segments)");
+}
+
 Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vector<RawRail>& rails,
                                const RailNames& names, const std::vector<bool>& needed, const BuildOptions& options) {
+  if (Status s = check_rail_segments(paths, rails, needed, options); !s) return s;
   // Follow rails after the rails they follow; built into file order.
   std::vector<std::size_t> order;
   if (Status s = order_follow_rails(rails, &order); !s.ok()) return s;
@@ -379,7 +437,7 @@ Result<RailSet> build_selected(const std::vector<RawPath>& paths, const std::vec
     if (Status s = cache.get(rails[i], prefix, &j); !s) return s;
     const int follow = followed_rail(rails[i], names);
     const BakedRail* follow_rail = follow >= 0 ? &built[static_cast<std::size_t>(slot[static_cast<std::size_t>(follow)])] : nullptr;
-    Result<BakedRail> rail = RailBuilderAccess::build(rails[i], cache.path(j), cache.frames(j), follow_rail);
+    Result<BakedRail> rail = RailBuilderAccess::build(rails[i], cache.path(j), cache.frames(j), follow_rail, options);
     if (!rail) return rail.status().with_location_prefix(prefix);
     if (!cache.frames(j)) cache.frames(j) = rail->frames().table();  // the next rails on the path share it
     BakedRail& slot_rail = built[static_cast<std::size_t>(slot[i])];

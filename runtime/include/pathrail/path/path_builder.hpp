@@ -4,6 +4,8 @@
 // M), and the arc-length table is baked.
 #pragma once
 
+#include <cstddef>
+
 #include "pathrail/path/baked_path.hpp"
 #include "pathrail/path/raw_path.hpp"
 #include "pathrail/core/status.hpp"
@@ -15,6 +17,20 @@ struct BuildOptions {
   /// The distance -> (segment, u) table: its relative speed-error tolerance (default 1e-6) and the
   /// cap on sub-intervals per segment. Segment lengths themselves are integrated to 1e-13.
   ArcLengthOptions arc_length;
+
+  // Budgets on what grows with a product of input sizes, checked before the work starts (a file
+  // of a few megabytes must not cost gigabytes or minutes). Inclusive: a build at the budget runs.
+
+  /// build_rail_set: the sum, over the rails it builds, of their path's segment count (each rail
+  /// bakes or reads per-segment tables: frames, profiles, keys by knot). Default 2^22 = 4,194,304
+  /// (65,536 rails on 64-segment paths, or 2,000 rails on a 2,097-segment one). Over it:
+  /// kLimitExceeded at "/rails", before any path or rail is baked.
+  std::size_t max_rail_segments = std::size_t{1} << 22;
+  /// A `follow` rail's bake: its samples (rate x the followed rail's duration, + 2) times the
+  /// segments of its path (what one tracker search may visit per sample). Default 2^27 =
+  /// 134,217,728 (an hour at 60 Hz on a 600-segment path; a few seconds of baking at worst). Over
+  /// it: kLimitExceeded at "timing/rate" of the rail, before the simulation starts.
+  double max_follow_work = 134217728.0;
 };
 
 /// Validates `raw` and bakes it. The error's location is relative to the path ("points/3").

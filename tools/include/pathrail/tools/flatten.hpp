@@ -31,6 +31,12 @@ struct FlattenOptions {
   /// Depth cap: no piece is narrower than 2^-max_depth of its segment's parameter range (so at most
   /// 2^max_depth pieces per segment), in [0, 40]. Default 20.
   int max_depth = 20;
+  /// Budget on the polyline's size: the most vertices flatten_path returns (all segments, the
+  /// first point included) or flatten_segment appends. Segments x depth can ask for 2^40 pieces
+  /// per segment, so the count is checked as the vertices are made, and going over it stops the
+  /// work at once (flatten_path: kLimitExceeded at "max_points"). Default 4,000,000 (about 100 MB
+  /// with the parameters; the rail-file reader takes 10^6 points per path).
+  std::size_t max_points = 4000000;
 };
 
 /// A flattened path.
@@ -57,7 +63,8 @@ double flatness(const BezierSegment& segment) noexcept;
 /// be chained): the end point of every accepted piece, in order, p3 exactly last; and, when `us` is
 /// given, each of those points' u in (0, 1]. Returns false when the depth cap was hit. Never loops
 /// forever: at most 2^max_depth pieces; degenerate and zero-length segments stop at once; a NaN or
-/// infinite flatness is treated as "not flat" and ends at the cap. Asserts on invalid options (see validate_flatten_options).
+/// infinite flatness is treated as "not flat" and ends at the cap. Also false, stopping at once,
+/// when `out` would pass options.max_points vertices. Asserts on invalid options (see validate_flatten_options).
 bool flatten_segment(const BezierSegment& segment, const FlattenOptions& options, std::vector<glm::dvec3>* out,
                      std::vector<double>* us = nullptr);
 
@@ -66,7 +73,9 @@ bool flatten_segment(const BezierSegment& segment, const FlattenOptions& options
 Status validate_flatten_options(const FlattenOptions& options);
 
 /// Flattens every segment of a path (through its Bézier form). A step path jumps, so it has no
-/// polyline: kUnsupported. Invalid options give validate_flatten_options' error.
+/// polyline: kUnsupported. Invalid options give validate_flatten_options' error. A polyline of more
+/// than options.max_points vertices is kLimitExceeded at "max_points" (found while flattening, so
+/// the work stops there).
 Result<Polyline> flatten_path(const BakedPath& path, const FlattenOptions& options);
 
 /// Steps of uniform sampling that an a-priori bound says suffice for `tolerance` (> 0) on this
@@ -74,8 +83,14 @@ Result<Polyline> flatten_path(const BakedPath& path, const FlattenOptions& optio
 /// cubic's |p''| is at most 6 times its largest second difference of control points. At least 1.
 std::size_t uniform_steps_for_tolerance(const BezierSegment& segment, double tolerance) noexcept;
 
+/// Vertices flatten_path_uniform would return (1 + the steps of every segment), without making
+/// them; saturates at SIZE_MAX. 0 for a step path.
+std::size_t uniform_point_count(const BakedPath& path, double tolerance) noexcept;
+
 /// Uniform sampling of every segment with uniform_steps_for_tolerance steps (the baseline the
-/// adaptive polyline is compared with). Same errors as flatten_path; tolerance must be > 0.
-Result<Polyline> flatten_path_uniform(const BakedPath& path, double tolerance);
+/// adaptive polyline is compared with). Same errors as flatten_path; tolerance must be > 0; more
+/// than `max_points` vertices (uniform_point_count, checked first) is kLimitExceeded at "max_points".
+Result<Polyline> flatten_path_uniform(const BakedPath& path, double tolerance,
+                                      std::size_t max_points = FlattenOptions{}.max_points);
 
 }  // namespace pathrail
