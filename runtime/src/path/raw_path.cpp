@@ -105,6 +105,13 @@ Status check_times(const RawPath& p) {
     if (!(p.times[i] > p.times[i - 1]))
       return Status(ErrorCode::kNotIncreasing, index_location("times", i),
                     "times must strictly increase (" + number(p.times[i]) + " after " + number(p.times[i - 1]) + ")");
+  // Every duration and time difference taken from the times must be a double too (a path timed
+  // from -1e308 to 1e308 would have an infinite duration, and its rails NaN positions).
+  const double span = p.times.back() - p.times.front();
+  if (!std::isfinite(span))
+    return Status(ErrorCode::kOutOfRange, index_location("times", p.times.size() - 1),
+                  "the times span more than a double holds (" + number(p.times.front()) + " to " +
+                      number(p.times.back()) + ")");
   return Status();
 }
 

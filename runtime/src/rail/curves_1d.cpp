@@ -70,13 +70,13 @@ double ease_slope(const Ease& ease, double x) noexcept {
       const double t = css_solve(b[0], b[2], x);
       const double dx = css_derivative(b[0], b[2], t);
       const double dy = css_derivative(b[1], b[3], t);
-      if (dx > 0.0) return dy / dx;
-      if (dy != 0.0) return INFINITY;
+      if (dx > 0.0) return std::clamp(dy / dx, -kMaxEaseSlope, kMaxEaseSlope);
+      if (dy != 0.0) return dy > 0.0 ? kMaxEaseSlope : -kMaxEaseSlope;  // vertical
       // Both derivatives vanish (at an end with x1 = y1 = 0 or x2 = y2 = 1, as CSS's named eases
       // have): the slope is the limit, the ratio of the second derivatives (l'Hopital).
       const double ddx = css_second_derivative(b[0], b[2], t);
       const double ddy = css_second_derivative(b[1], b[3], t);
-      return ddx != 0.0 ? ddy / ddx : 0.0;
+      return ddx != 0.0 ? std::clamp(ddy / ddx, -kMaxEaseSlope, kMaxEaseSlope) : 0.0;
     }
   }
   return 1.0;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "pathrail/rail/curves_1d.hpp"
 #include "pathrail/rail/key_anchors.hpp"
 
 namespace pathrail {
@@ -140,6 +141,20 @@ Status validate_rail_rules(const RawRail& rail, PathKind kind, bool closed, std:
     // Ping-pong retraces a phase in [0, L]; a dolly on a loop may go round it any number of times.
     return Status(ErrorCode::kUnsupported, "wrap",
                   "a follow rail on a closed path cannot ping-pong (use loop or clamp)");
+  }
+
+  // The speeds that follow from the length must be doubles: a duration of 5e-324 s (or a speed of
+  // 1e-320 over the path) would give infinite velocities and NaN angular ones.
+  if (baked && rail.timing.mode == TimingMode::kDuration && length > 0.0 &&
+      !std::isfinite(length / rail.timing.duration * kMaxEaseSlope)) {
+    return Status(ErrorCode::kOutOfRange, "timing/duration",
+                  "duration " + number_text(rail.timing.duration) + " s is too short for the path's length " +
+                      number_text(length) + ": the speed (length / duration, times the ease's slope) overflows a double");
+  }
+  if (baked && rail.timing.mode == TimingMode::kSpeed && !std::isfinite(length / rail.timing.speed)) {
+    return Status(ErrorCode::kOutOfRange, "timing/speed",
+                  "speed " + number_text(rail.timing.speed) + " is too small for the path's length " +
+                      number_text(length) + ": the duration (length / speed) overflows a double");
   }
 
   if (baked && rail.timing.mode == TimingMode::kDistanceKeys) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "detail/vec_math.hpp"
+#include "pathrail/rail/curves_1d.hpp"
 
 namespace pathrail {
 
@@ -197,6 +198,14 @@ Status check_cubic_ease(const Ease& ease) {
                     "cubic-bezier x values must be in [0, 1], got " + number_text(x));
     }
   }
+  for (std::size_t i : {std::size_t{1}, std::size_t{3}}) {
+    const double y = ease.bezier[i];
+    if (!(std::fabs(y) <= kMaxEaseY)) {
+      return Status(ErrorCode::kOutOfRange, index_location("timing/ease", i),
+                    "cubic-bezier y values must be in [-1e6, 1e6] (larger ones overflow the ease curve), got " +
+                        number_text(y));
+    }
+  }
   return Status();
 }
 
@@ -223,6 +232,19 @@ Status check_time_distance_keys(const std::vector<std::pair<double, double>>& ke
     if (!(d >= 0.0)) return negative_distance(index_location("timing/keys", i, 1), d);
     if (i > 0 && !(d >= keys[i - 1].second)) {
       return out_of_order(index_location("timing/keys", i, 1), "distance", d, "decreases", i - 1, keys[i - 1].second);
+    }
+    // The differences and the slopes of the monotone cubic (up to 3 times a key step's) must be
+    // doubles: keys from -1e308 to 1e308 s, or 1 unit in 5e-324 s, would give NaN distances.
+    if (i > 0) {
+      const double dt = t - keys[i - 1].first;
+      if (!std::isfinite(dt) || !std::isfinite(t - keys.front().first))
+        return Status(ErrorCode::kOutOfRange, index_location("timing/keys", i, 0),
+                      "the key times span more than a double holds (" + number_text(keys.front().first) + " to " +
+                          number_text(t) + ")");
+      if (!std::isfinite(3.0 * ((d - keys[i - 1].second) / dt)))
+        return Status(ErrorCode::kOutOfRange, index_location("timing/keys", i, 0),
+                      "the distance rises too fast for a double: " + number_text(d - keys[i - 1].second) + " in " +
+                          number_text(dt) + " s");
     }
   }
   return Status();

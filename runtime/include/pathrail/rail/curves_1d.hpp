@@ -14,9 +14,17 @@ namespace pathrail {
 /// CSS cubic-bezier(x1, y1, x2, y2): solved for the curve parameter by Newton with a bisection
 /// safeguard to 1e-14, then y of it.
 double ease_value(const Ease& ease, double x) noexcept;
+/// The largest slope ease_slope() reports, either sign: where a cubic-bezier ease is vertical
+/// (x1 = 0 with y1 != 0: its slope at 0 is infinite) or steeper than this, the slope is this, so
+/// velocities stay finite (the rail's speed there is L / duration x 1e6 at most).
+inline constexpr double kMaxEaseSlope = 1e6;
+/// The largest |y1|, |y2| of a cubic-bezier ease (RawRail::validate): far beyond any overshoot an
+/// ease is drawn with, and small enough that the curve's values never overflow.
+inline constexpr double kMaxEaseY = 1e6;
+
 /// d ease / dx at x (for velocities), x clamped to [0, 1]; at an end where the cubic-bezier's
-/// derivatives both vanish, their limit (so ease-in's slope at 1 is not 0); infinite where the
-/// curve is vertical.
+/// derivatives both vanish, their limit (so ease-in's slope at 1 is not 0); within
+/// [-kMaxEaseSlope, kMaxEaseSlope] (that value where the curve is vertical). Never NaN.
 double ease_slope(const Ease& ease, double x) noexcept;
 
 /// Fritsch-Carlson monotone cubic through (x, y) keys with x strictly increasing: never overshoots,
