@@ -9,6 +9,8 @@ add_executable(pathrail
   cmd_demo.cpp
   cmd_sample.cpp
   sample_table.cpp
+  output_stream.cpp
+  budget_options.cpp
   cmd_compare.cpp
   cmd_flatten.cpp
   cmd_subdivide.cpp

@@ -1,6 +1,7 @@
 // pathrail convert FILE --to bezier [-o OUT]
 #include <string>
 
+#include "budget_options.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "svg_export.hpp"
@@ -21,6 +22,7 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 
 int run_convert(const Argv& argv) {
   std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--up", "--unit-scale"};
+  value_flags.insert(value_flags.end(), std::begin(kBudgetFlags), std::end(kBudgetFlags));
   value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
   const Args args(argv, value_flags, {});
   if (args.positional().size() != 1) usage_error("expected one FILE");
@@ -28,7 +30,7 @@ int run_convert(const Argv& argv) {
   if (!to) usage_error("--to is required (bezier)");
   const std::string& filename = args.positional()[0];
   if (*to != "gltf")
-    for (const char* flag : {"--up", "--unit-scale"})
+    for (const char* flag : {"--up", "--unit-scale", "--max-rail-segments", "--max-follow-work"})
       if (args.has(flag)) usage_error(std::string(flag) + " goes with --to gltf");
   if (*to == "bezier") {
     const RailFile file = load_rail_file(filename);

@@ -1,4 +1,4 @@
-// pathrail flatten FILE (--tolerance T | --max-length L) [--max-depth D] [--stats] [-o OUT]
+// pathrail flatten FILE (--tolerance T | --max-length L) [--max-depth D] [--max-points N] [--stats] [-o OUT]
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +25,7 @@ double positive_number(const Args& args, const char* flag) {
 }  // namespace
 
 int run_flatten(const Argv& argv) {
-  const Args args(argv, {"--tolerance", "--max-length", "--max-depth", "-o"}, {"--stats"});
+  const Args args(argv, {"--tolerance", "--max-length", "--max-depth", "--max-points", "-o"}, {"--stats"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   FlattenOptions options;
   options.tolerance = positive_number(args, "--tolerance");
@@ -37,19 +37,31 @@ int run_flatten(const Argv& argv) {
     if (d > 40) usage_error("--max-depth: at most 40");
     options.max_depth = static_cast<int>(d);
   }
+  // The budget is on the whole output: every path's vertices together.
+  std::size_t budget = kDefaultMaxOutputPoints;
+  if (const std::optional<std::string> v = args.value("--max-points"))
+    budget = static_cast<std::size_t>(parse_count(*v, "--max-points"));
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
   check_rail_lengths(filename, file);  // the rails are written out
   reject_step_paths(file, filename, "flatten");
+  std::size_t used = 0;
 
   std::vector<RawPath> paths;
   KnotMaps knot_maps;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     const RawPath& raw = file.paths[i];
     const BakedPath path = bake_file_path(filename, file, i);
+    options.max_points = budget - used;
     Result<Polyline> line = flatten_path(path, options);
+    if (!line && line.status().code() == ErrorCode::kLimitExceeded)
+      input_error(filename + ": /paths/" + std::to_string(i) + ": flattening '" + raw.name + "' (" +
+                  std::to_string(path.segment_count()) + " segments, tolerance " + format_number(options.tolerance) +
+                  ") gives more than the " + std::to_string(budget - used) + " points left of the budget of " +
+                  std::to_string(budget) + " (--max-points)");
     if (!line) input_error(filename + ": /paths/" + std::to_string(i) + ": " + line.status().to_string());
     const Polyline& poly = line.value();
+    used += poly.points.size();
     if (!poly.rules_met)
       std::fprintf(stderr, "%s: warning: /paths/%zu: the depth cap (%d) stopped flattening '%s' before the rule held\n",
                    filename.c_str(), i, options.max_depth, raw.name.c_str());
@@ -88,11 +100,12 @@ int run_flatten(const Argv& argv) {
       while (out.points.size() < 2) out.points.push_back(out.points.back());
     }
     if (args.has("--stats")) {
-      Result<Polyline> uniform = flatten_path_uniform(path, options.tolerance > 0.0 ? options.tolerance : 1.0);
+      // Only the count of uniform sampling's vertices: making them is segments x steps.
+      const std::size_t uniform = uniform_point_count(path, options.tolerance > 0.0 ? options.tolerance : 1.0);
       std::fprintf(stderr, "%s: path '%s': %zu Bezier segments -> %zu polyline vertices", filename.c_str(),
                    raw.name.c_str(), path.segment_count(), out.points.size());
-      if (options.tolerance > 0.0 && uniform)
-        std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform.value().points.size() - (raw.closed ? 1 : 0));
+      if (options.tolerance > 0.0)
+        std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform - (raw.closed ? 1 : 0));
       std::fprintf(stderr, "\n");
     }
     // Every knot of the path is a vertex of the polyline (each segment's polyline ends at its p3,

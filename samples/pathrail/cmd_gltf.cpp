@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "budget_options.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace pathrail::cli {
@@ -49,8 +50,9 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
     options.fps = *f;
   }
   parse_axes(args, &options.up_axis, &options.unit_scale);
+  const BuildOptions budgets = build_budget_options(args);
   const RailFile file = load_rail_file(filename);
-  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  Result<RailSet> set = build_rail_set(file.paths, file.rails, budgets);
   if (!set) input_error(filename + ": " + set.status().to_string());
   const std::optional<std::string> out = args.value("-o");
   if (!out) {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "budget_options.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "pathrail/rail/rail_builder.hpp"
@@ -170,7 +171,7 @@ std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, c
 }  // namespace
 
 int run_inspect(const Argv& argv) {
-  const Args args(argv, {"--tol"}, {"--json"});
+  const Args args(argv, {"--tol", "--max-rail-segments", "--max-follow-work"}, {"--json"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   ContinuityOptions options;
   if (auto tol = args.value("--tol")) {
@@ -179,8 +180,9 @@ int run_inspect(const Argv& argv) {
     options.tolerance = *v;
   }
   const std::string& filename = args.positional()[0];
+  const BuildOptions budgets = build_budget_options(args);
   const RailFile file = load_rail_file(filename);
-  Result<RailSet> set = build_rail_set(file.paths, file.rails);
+  Result<RailSet> set = build_rail_set(file.paths, file.rails, budgets);
   if (!set) input_error(filename + ": " + set.status().to_string());
   // The paths the rails use are baked once, in the set (in file order); the others here.
   std::vector<BuiltPath> built;

@@ -1,4 +1,6 @@
-// pathrail subdivide FILE --levels N [--scheme bspline|chaikin|custom --weights a,b,c] [--limit] [-o OUT]
+// pathrail subdivide FILE --levels N [--scheme bspline|chaikin|custom --weights a,b,c] [--limit]
+//                    [--max-points N] [-o OUT]
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -10,7 +12,7 @@
 namespace pathrail::cli {
 
 int run_subdivide(const Argv& argv) {
-  const Args args(argv, {"--levels", "--scheme", "--weights", "-o"}, {"--limit"});
+  const Args args(argv, {"--levels", "--scheme", "--weights", "--max-points", "-o"}, {"--limit"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   const std::optional<std::string> levels = args.value("--levels");
   if (!levels) usage_error("--levels N is required");
@@ -35,10 +37,26 @@ int run_subdivide(const Argv& argv) {
   if (args.has("--limit") && options.scheme == SubdivisionScheme::kCustom)
     usage_error("--limit: custom weights have no closed-form limit positions");
 
+  // The budget is on the whole output (every path's points together), checked before any work:
+  // points x 2^levels is known in advance.
+  std::size_t budget = kDefaultMaxOutputPoints;
+  if (const std::optional<std::string> v = args.value("--max-points"))
+    budget = static_cast<std::size_t>(parse_count(*v, "--max-points"));
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
   check_rail_lengths(filename, file);  // the rails are written out
   reject_step_paths(file, filename, "subdivide");
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < file.paths.size(); ++i) {
+    const RawPath& raw = file.paths[i];
+    const std::size_t count = subdivided_point_count(raw.points.size(), raw.closed, options.scheme, options.levels);
+    total = count > SIZE_MAX - total ? SIZE_MAX : total + count;
+    if (total > budget)
+      input_error(filename + ": /paths/" + std::to_string(i) + ": " + std::to_string(options.levels) +
+                  " levels of subdivision take the points to more than " + std::to_string(budget) +
+                  " (the budget, --max-points): " + std::to_string(raw.points.size()) + " points of '" + raw.name +
+                  "' give " + std::to_string(count) + ", all paths up to here " + std::to_string(total));
+  }
   std::vector<RawPath> paths;
   for (std::size_t i = 0; i < file.paths.size(); ++i) {
     const RawPath& raw = file.paths[i];

@@ -13,6 +13,10 @@
 
 namespace pathrail::cli {
 
+/// The default of `flatten --max-points` and `subdivide --max-points`: the most points the output
+/// paths may hold together (FlattenOptions::max_points' default; the reader takes 10^6 per path).
+inline constexpr std::size_t kDefaultMaxOutputPoints = 4000000;
+
 /// Exits 1 ("FILE: /paths/I/kind: ...") when path I is a step path: it jumps, so neither a
 /// polyline nor a control polygon of it means anything.
 void reject_step_paths(const RailFile& file, const std::string& filename, const char* verb);

@@ -17,7 +17,8 @@ const std::vector<Verb>& verbs() {
        "  continuity (C^k, G^k with the numbers behind them) at every join; each rail's settings\n"
        "  and its markers (name, key when given, distance along the path).\n"
        "  --json   machine-readable output\n"
-       "  --tol T  relative tolerance of the continuity test (default 1e-9)\n",
+       "  --tol T  relative tolerance of the continuity test (default 1e-9)\n"
+       "  --max-rail-segments N, --max-follow-work N  build budgets, as for sample\n",
        run_inspect},
       {"convert", "convert a rail file's paths to bezier (and other formats)",
        "pathrail convert FILE --to bezier [-o OUT]\n"
@@ -31,6 +32,7 @@ const std::vector<Verb>& verbs() {
        "          -o the .gltf text goes to stdout.\n"
        "          --up z  the rails are Z-up: (x, y, z) is written as glTF's (x, z, -y) (default y)\n"
        "          --unit-scale S  rail units per glTF metre (> 0, default 1): lengths divided by S\n"
+       "          --max-rail-segments N, --max-follow-work N  build budgets, as for sample\n"
        "pathrail convert FILE --to svg [-o OUT.svg] [--plane xy|xz|yz] [--layers LIST] [--path NAME]\n"
        "                 [--tolerance T] [--width PX]\n"
        "  svg:    a picture (SVG 1.1): every path as exact cubic Bezier commands, plus layers:\n"
@@ -63,13 +65,16 @@ const std::vector<Verb>& verbs() {
        "              (how many); --ambiguity T in world units (default 1e-3 of the path length)\n",
        run_eval},
       {"flatten", "turn every path into a polyline within a tolerance (adaptive)",
-       "pathrail flatten FILE --tolerance T [--max-length L] [--max-depth D] [--stats] [-o OUT]\n"
+       "pathrail flatten FILE --tolerance T [--max-length L] [--max-depth D] [--max-points N] [--stats]\n"
+       "                 [-o OUT]\n"
        "  Writes a rail file whose paths are all kind linear, open or closed as the input, with the\n"
        "  same names: each path's adaptive polyline (recursive de Casteljau subdivision), every point\n"
        "  of which is within T of the curve and every point of the curve within T of it.\n"
        "  --tolerance T   largest distance between curve and polyline, world units (> 0)\n"
        "  --max-length L  also split until every polyline edge is at most L long (either may be given)\n"
        "  --max-depth D   most halvings of one Bezier segment (default 20, at most 40)\n"
+       "  --max-points N  budget: the most vertices of all output paths together (default 4000000;\n"
+       "                  more is exit 1)\n"
        "  --stats         print vertex counts (and uniform sampling's, for the same T) to stderr\n"
        "  A path with times keeps them (each vertex at its time). Rails that are no longer valid on\n"
        "  the polyline (e.g. rotation keys, one per knot) are dropped with a warning. Step paths are\n"
@@ -77,7 +82,7 @@ const std::vector<Verb>& verbs() {
        run_flatten},
       {"subdivide", "refine every path's points as a subdivision-curve control polygon",
        "pathrail subdivide FILE --levels N [--scheme bspline|chaikin|custom --weights a,b,c] [--limit]\n"
-       "                   [-o OUT]\n"
+       "                   [--max-points N] [-o OUT]\n"
        "  Treats each path's authored points as a control polygon (open or closed as the path) and\n"
        "  refines it N times; writes a rail file of kind linear paths with the same names.\n"
        "  --scheme bspline  midpoints, then smoothing (1/4, 1/2, 1/4): converges to the uniform cubic\n"
@@ -87,6 +92,8 @@ const std::vector<Verb>& verbs() {
        "                    the weights must sum to 1 within 1e-12 (otherwise exit 2)\n"
        "  --levels N        0 .. 24\n"
        "  --limit           move the final points to their limit positions (on the limit curve)\n"
+       "  --max-points N    budget: the most points of all output paths together, counted before\n"
+       "                    any work (default 4000000; more is exit 1)\n"
        "  Open ends use a reflected phantom neighbour (ends stay fixed for symmetric weights). Times\n"
        "  are dropped (warning); rails no longer valid are dropped (warning); step paths are exit 1.\n",
        run_subdivide},
@@ -112,7 +119,8 @@ const std::vector<Verb>& verbs() {
        run_edit},
       {"sample", "sample a rail frame by frame: time, distance, transform, camera",
        "pathrail sample FILE [--rail NAME] [--fps 60] [--start S] [--frames N | --duration S]\n"
-       "                [--format csv|json] [--velocity | --crossings] [-o OUT]\n"
+       "                [--format csv|json] [--velocity | --crossings [--max-crossings N]]\n"
+       "                [--max-rail-segments N] [--max-follow-work N] [-o OUT]\n"
        "  Frame k is at time start + k / fps. --frames N gives k = 0 .. N-1; --duration S gives\n"
        "  k = 0 .. floor(S fps + 1e-9); neither gives the rail's whole duration that way.\n"
        "  --start defaults to when the rail's motion begins (timing start; for keys timing the\n"
@@ -124,6 +132,12 @@ const std::vector<Verb>& verbs() {
        "           at between frame k-1 and frame k (or exactly at frame k) is reported at frame k,\n"
        "           in travel order; frame 0 reports none. direction is 1 forward, -1 backward;\n"
        "           distance is the marker's along the path; marker its index in the rail's list.\n"
+       "  --max-crossings N  budget for --crossings: refused (exit 1) before any crossing is listed\n"
+       "           when markers x (laps travelled + 2 x stretches) passes N (default 10000000)\n"
+       "  --max-rail-segments N  budget: rails built x their path's segments (default 4194304)\n"
+       "  --max-follow-work N    budget: a follow rail's bake samples x its path's segments\n"
+       "                         (default 134217728); over a budget is exit 1\n"
+       "  Rows are written as they are computed: memory stays bounded whatever the frame count.\n"
        "pathrail sample FILE [--rail NAME] --at-distance D,... [--format csv|json] [-o OUT]\n"
        "  The rail placed at distances along its path instead of times (no timing: time 0): one\n"
        "  row per distance, the same columns without velocities. Open paths clamp to [0, L],\n"

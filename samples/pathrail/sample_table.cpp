@@ -46,14 +46,17 @@ Table distance_table(const BakedRail& rail, const std::vector<double>& distances
   return table;
 }
 
-Table sample_table(const RailSet& set, std::size_t index, double fps, double start, long long frames,
-                   std::optional<double> duration, bool velocity) {
+std::vector<std::string> sample_columns(const BakedRail& rail, bool velocity) {
+  std::vector<std::string> columns = pose_columns(rail);
+  if (velocity) columns.insert(columns.end(), {"vx", "vy", "vz", "wx", "wy", "wz"});
+  return columns;
+}
+
+void for_each_sample_row(const RailSet& set, std::size_t index, double fps, double start, long long frames,
+                         std::optional<double> duration, bool velocity,
+                         const std::function<void(const std::vector<double>&)>& emit_row) {
   const BakedRail& rail = set.rails()[index];
   frames = frame_count(rail, fps, frames, duration);
-  Table table;
-  table.columns = pose_columns(rail);
-  if (velocity) table.columns.insert(table.columns.end(), {"vx", "vy", "vz", "wx", "wy", "wz"});
-  table.rows.reserve(static_cast<std::size_t>(frames));
   RailCursor cursor;
   for (long long k = 0; k < frames; ++k) {
     const double time = start + static_cast<double>(k) / fps;
@@ -62,8 +65,16 @@ Table sample_table(const RailSet& set, std::size_t index, double fps, double sta
     if (velocity)
       row.insert(row.end(), {s.velocity.x, s.velocity.y, s.velocity.z, s.angular_velocity.x, s.angular_velocity.y,
                              s.angular_velocity.z});
-    table.rows.push_back(std::move(row));
+    emit_row(row);
   }
+}
+
+Table sample_table(const RailSet& set, std::size_t index, double fps, double start, long long frames,
+                   std::optional<double> duration, bool velocity) {
+  Table table;
+  table.columns = sample_columns(set.rails()[index], velocity);
+  for_each_sample_row(set, index, fps, start, frames, duration, velocity,
+                      [&](const std::vector<double>& row) { table.rows.push_back(row); });
   return table;
 }
 
@@ -71,13 +82,34 @@ double marker_distance(const BakedRail& rail, const RailMarker& marker) {
   return resolve_marker_distance(marker, rail.path());
 }
 
-std::vector<CrossingRow> crossing_rows(const BakedRail& rail, const RawRail& raw, double fps, double start,
-                                       long long frames, std::optional<double> duration) {
-  frames = frame_count(rail, fps, frames, duration);
-  std::vector<CrossingRow> rows;
-  if (rail.markers().size() == 0) return rows;
+double crossing_bound(const BakedRail& rail, double fps, double start, long long frames) {
+  const double markers = static_cast<double>(rail.markers().size());
+  if (markers == 0.0 || frames < 2) return 0.0;
+  const double length = rail.path().length();
+  double total = 0.0;  // travel over all frames, world units
+  double stretches = 1.0;
+  int direction = 0;  // of the current stretch: +1, -1, or 0 before the first move
+  double previous = rail.travel(start);
+  for (long long k = 1; k < frames; ++k) {
+    const double travel = rail.travel(start + static_cast<double>(k) / fps);
+    const double step = travel - previous;
+    previous = travel;
+    if (!(step != 0.0)) continue;  // no move (NaN travel crosses nothing)
+    const int d = step > 0.0 ? 1 : -1;
+    if (direction != 0 && d != direction) stretches += 1.0;
+    direction = d;
+    total += std::fabs(step);
+  }
+  const double laps = length > 0.0 ? total / length : 0.0;
+  return markers * (laps + 2.0 * stretches);
+}
+
+void for_each_crossing(const BakedRail& rail, const RawRail& raw, double fps, double start, long long frames,
+                       const std::function<void(const CrossingRow&)>& emit_row) {
+  if (rail.markers().size() == 0) return;
   // A buffer of at least size() crossings always makes progress (markers.hpp); more saves calls.
   std::vector<MarkerCrossing> buffer(std::max<std::size_t>(64, rail.markers().size()));
+  CrossingRow row;
   double previous = rail.travel(start);
   for (long long k = 1; k < frames; ++k) {
     const double time = start + static_cast<double>(k) / fps;
@@ -88,37 +120,33 @@ std::vector<CrossingRow> crossing_rows(const BakedRail& rail, const RawRail& raw
       for (std::size_t i = 0; i < q.count; ++i) {
         const MarkerCrossing& c = buffer[i];
         const RailMarker& m = raw.markers[c.marker];
-        rows.push_back(CrossingRow{k, time, c.marker, m.name, c.direction, marker_distance(rail, m)});
+        row.frame = k;
+        row.time = time;
+        row.marker = c.marker;
+        row.name = m.name;
+        row.direction = c.direction;
+        row.distance = marker_distance(rail, m);
+        emit_row(row);
       }
       if (q.complete) break;
       from = q.resume_from;
     }
     previous = travel;
   }
-  return rows;
 }
 
+std::vector<std::string> crossing_columns() { return {"frame", "time", "marker", "name", "direction", "distance"}; }
 
-std::string crossings_to_csv(const std::vector<CrossingRow>& rows) {
-  std::string out = "frame,time,marker,name,direction,distance\n";
-  for (const CrossingRow& r : rows) {
-    out += std::to_string(r.frame) + "," + format_number(r.time) + "," + std::to_string(r.marker) + "," +
-           r.name + "," + std::to_string(r.direction) + "," + format_number(r.distance) + "\n";
-  }
-  return out;
+std::string crossing_csv_line(const CrossingRow& r) {
+  return std::to_string(r.frame) + "," + format_number(r.time) + "," + std::to_string(r.marker) + "," + r.name + "," +
+         std::to_string(r.direction) + "," + format_number(r.distance) + "\n";
 }
 
-std::string crossings_to_json(const std::vector<CrossingRow>& rows) {
+std::string crossing_json_row(const CrossingRow& r) {
   JsonOut j;
-  j.begin_object().key("columns").begin_array();
-  for (const char* c : {"frame", "time", "marker", "name", "direction", "distance"}) j.value(c);
-  j.end_array().key("rows").begin_array();
-  for (const CrossingRow& r : rows) {
-    j.begin_array().value(r.frame).value(r.time).value(r.marker).value(r.name).value(r.direction).value(r.distance);
-    j.end_array();
-  }
-  j.end_array().end_object();
-  return j.str() + "\n";
+  j.begin_array().value(r.frame).value(r.time).value(r.marker).value(r.name).value(r.direction).value(r.distance);
+  j.end_array();
+  return j.str();
 }
 
 }  // namespace pathrail::cli

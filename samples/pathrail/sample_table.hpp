@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +17,17 @@ namespace pathrail::cli {
 /// `duration` or, without it, the rail's own duration. Usage error past 1e8 frames.
 long long frame_count(const BakedRail& rail, double fps, long long frames, std::optional<double> duration);
 
-/// Frame k at time start + k / fps, k = 0 .. frame_count() - 1.
 /// Columns frame,time,distance,px,py,pz,qx,qy,qz,qw,sx,sy,sz, then yfov when the rail has a
 /// camera, then vx,vy,vz,wx,wy,wz with `velocity`.
+std::vector<std::string> sample_columns(const BakedRail& rail, bool velocity);
+
+/// Frame k at time start + k / fps, k = 0 .. frame_count() - 1, handed to `row` as it is computed
+/// (nothing is held, so any frame count runs in bounded memory). Columns as sample_columns().
+void for_each_sample_row(const RailSet& set, std::size_t rail, double fps, double start, long long frames,
+                         std::optional<double> duration, bool velocity,
+                         const std::function<void(const std::vector<double>&)>& row);
+
+/// The same rows collected into a table (for output known to be small: `demo`).
 Table sample_table(const RailSet& set, std::size_t rail, double fps, double start, long long frames,
                    std::optional<double> duration, bool velocity);
 
@@ -40,17 +49,29 @@ struct CrossingRow {
 /// else its `distance` (at most L).
 double marker_distance(const BakedRail& rail, const RailMarker& marker);
 
-/// The crossings while sampling frames as sample_table() does: the crossings between frame k-1 and
-/// frame k (BakedRail::crossed_travel of their travel) are reported at frame k, in travel order;
-/// frame 0 reports none (a marker exactly where the rail starts has not been arrived at: the
-/// half-open rule of markers.hpp).
-std::vector<CrossingRow> crossing_rows(const BakedRail& rail, const RawRail& raw, double fps, double start,
-                                       long long frames, std::optional<double> duration);
+/// The default of `sample --max-crossings`: the most crossings `sample --crossings` may report.
+inline constexpr double kDefaultMaxCrossings = 1e7;
 
-/// Columns frame,time,marker,name,direction,distance as CSV (a name holding a comma, a quote or a
-/// line break is quoted as RFC 4180 does; other names are written as they are) or as
-/// {"columns": [...], "rows": [[...], ...]} with the name a JSON string.
-std::string crossings_to_csv(const std::vector<CrossingRow>& rows);
-std::string crossings_to_json(const std::vector<CrossingRow>& rows);
+/// An upper bound on the crossings for_each_crossing() reports over the same frames, found from the
+/// rail's travel at the frames alone (no crossing is enumerated): a stretch of frames over which
+/// travel runs one way for D world units passes each marker at most D / L + 2 times (L the path's
+/// length), so the bound is markers x (total travel / L + 2 x the stretches). 0 without markers.
+/// So a fast loop rail's laps x markers is refused before the work starts, not after it.
+double crossing_bound(const BakedRail& rail, double fps, double start, long long frames);
+
+/// The crossings while sampling frames as for_each_sample_row() does: the crossings between frame
+/// k-1 and frame k (BakedRail::crossed_travel of their travel) are handed to `row` at frame k, in
+/// travel order; frame 0 reports none (a marker exactly where the rail starts has not been arrived
+/// at: the half-open rule of markers.hpp). `frames` as frame_count() gives it.
+void for_each_crossing(const BakedRail& rail, const RawRail& raw, double fps, double start, long long frames,
+                       const std::function<void(const CrossingRow&)>& row);
+
+/// Columns frame,time,marker,name,direction,distance as one CSV line (names are written as they
+/// are: the reader refuses names with commas, quotes or control characters) or as one JSON row
+/// [...] with the name a JSON string; the header and the JSON frame come from the TableStream
+/// conventions (crossing_columns()).
+std::vector<std::string> crossing_columns();
+std::string crossing_csv_line(const CrossingRow& r);
+std::string crossing_json_row(const CrossingRow& r);
 
 }  // namespace pathrail::cli

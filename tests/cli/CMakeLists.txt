@@ -1,6 +1,6 @@
 # nlohmann-json (header-only) lets the tracking tests parse the CLI's JSON output independently.
 find_package(nlohmann_json CONFIG REQUIRED)
-pathrail_add_test(test_cli test_cli.cpp test_cli_tracking.cpp test_cli_catalogue.cpp test_cli_follow.cpp test_cli_edit.cpp
+pathrail_add_test(test_cli test_cli.cpp test_cli_tracking.cpp test_cli_catalogue.cpp test_cli_follow.cpp test_cli_edit.cpp test_cli_budgets.cpp
                   cli_runner.cpp
                   LIBS pathrail::json pathrail::tools nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE PATHRAIL_CLI="$<TARGET_FILE:pathrail>"
