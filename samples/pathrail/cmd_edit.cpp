@@ -1,5 +1,5 @@
 // pathrail edit FILE [--path NAME] (--move K X,Y,Z | --insert K X,Y,Z | --remove K | --insert-at D)...
-//               [--stats] -o OUT
+//               [--stats] [--max-work N] -o OUT
 // Edits one path through PathEditor (each edit re-bakes only the segments it touches) and writes
 // the file with the edited path; rails whose keys or markers sit at knots follow their knots.
 #include <cstdio>
@@ -14,6 +14,9 @@
 namespace pathrail::cli {
 
 namespace {
+
+// The default of `edit --max-work`: edits x (the path's points + 1), about a second of shifting.
+constexpr double kDefaultMaxEditWork = 1073741824.0;
 
 struct EditStep {
   std::string flag;  // --move, --insert, --remove, --insert-at
@@ -50,6 +53,8 @@ int run_edit(const Argv& argv) {
   std::optional<std::string> path_name, output;
   std::vector<EditStep> steps;
   bool stats = false;
+  // Each edit costs up to the path's size (the knot map and the point list shift): edits x points.
+  double max_work = kDefaultMaxEditWork;
   for (std::size_t i = 0; i < argv.size(); ++i) {
     const std::string& a = argv[i];
     const auto next = [&](const char* what) -> const std::string& {
@@ -60,6 +65,7 @@ int run_edit(const Argv& argv) {
     if (a == "--path") path_name = next("a path NAME");
     else if (a == "-o") output = next("an OUT file");
     else if (a == "--stats") stats = true;
+    else if (a == "--max-work") max_work = static_cast<double>(parse_count(next("a count N"), a));
     else if (a == "--move" || a == "--insert") {
       EditStep s;
       s.flag = a;
@@ -99,6 +105,11 @@ int run_edit(const Argv& argv) {
   std::size_t path_index = 0;
   while (&file.paths[path_index] != &selected) ++path_index;
   const std::string where = filename + ": /paths/" + std::to_string(path_index);
+  const double work = static_cast<double>(steps.size()) * static_cast<double>(selected.points.size() + 1);
+  if (work > max_work)
+    input_error(where + ": " + std::to_string(steps.size()) + " edits x " + std::to_string(selected.points.size() + 1) +
+                " (the path's points + 1) = " + std::to_string(static_cast<long long>(work)) +
+                ", more than the budget of " + std::to_string(static_cast<long long>(max_work)) + " (--max-work)");
   Result<PathEditor> made = PathEditor::create(selected);
   if (!made) input_error(where + "/" + made.status().to_string());
   PathEditor& editor = *made;

@@ -1,5 +1,6 @@
 // pathrail eval FILE [--path NAME] (--param P,... | --time T,... | --distance D,... | --nearest X,Y,Z,...)
 //               [--derivatives] [--exact] [--ambiguity T] [--format csv|json] [-o OUT]
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -14,8 +15,19 @@ namespace {
 
 // --nearest (an extension): the closest point of the path to each query point, globally
 // (project()), and how many distinct near-best minima there are (count_near_minima()).
+// The default of `eval --max-work`: query points x path segments (each query searches every
+// segment twice: project() and count_near_minima()), a few seconds at most.
+constexpr double kDefaultMaxNearestWork = 67108864.0;
+
 Table nearest_table(const BakedPath& path, const std::string& filename, const std::vector<double>& values,
-                    double ambiguity) {
+                    double ambiguity, double max_work) {
+  const double queries = static_cast<double>(values.size() / 3);
+  const double segments = std::max<double>(1.0, static_cast<double>(path.segment_count()));
+  if (queries * segments > max_work)
+    input_error(filename + ": --nearest: " + std::to_string(values.size() / 3) + " points x " +
+                std::to_string(path.segment_count()) + " segments of '" + path.name() + "' = " +
+                std::to_string(static_cast<long long>(queries * segments)) + ", more than the budget of " +
+                std::to_string(static_cast<long long>(max_work)) + " (--max-work)");
   Table table;
   table.columns = {"qx", "qy", "qz", "distance", "segment", "u", "px", "py", "pz", "separation", "ambiguous", "minima"};
   const double length = path.length();
@@ -38,7 +50,7 @@ Table nearest_table(const BakedPath& path, const std::string& filename, const st
 }  // namespace
 
 int run_eval(const Argv& argv) {
-  const Args args(argv, {"--path", "--param", "--time", "--distance", "--nearest", "--ambiguity", "--format", "-o"},
+  const Args args(argv, {"--path", "--param", "--time", "--distance", "--nearest", "--ambiguity", "--max-work", "--format", "-o"},
                   {"--derivatives", "--exact"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   const int queries = (args.has("--param") ? 1 : 0) + (args.has("--time") ? 1 : 0) + (args.has("--distance") ? 1 : 0) +
@@ -65,6 +77,11 @@ int run_eval(const Argv& argv) {
   } else if (args.has("--ambiguity")) {
     usage_error("--ambiguity applies to --nearest only");
   }
+  double max_work = kDefaultMaxNearestWork;
+  if (auto w = args.value("--max-work")) {
+    if (variable != "nearest") usage_error("--max-work applies to --nearest only");
+    max_work = static_cast<double>(parse_count(*w, "--max-work"));
+  }
 
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
@@ -73,7 +90,7 @@ int run_eval(const Argv& argv) {
   const double n = static_cast<double>(path.segment_count());
 
   if (variable == "nearest") {
-    const Table table = nearest_table(path, filename, values, ambiguity);
+    const Table table = nearest_table(path, filename, values, ambiguity, max_work);
     emit(args.value("-o"), format == "csv" ? table.to_csv() : table.to_json());
     return kExitOk;
   }

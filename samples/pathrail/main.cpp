@@ -49,7 +49,8 @@ const std::vector<Verb>& verbs() {
       {"eval", "evaluate a path at parameters, times or distances",
        "pathrail eval FILE [--path NAME] (--param P,... | --time T,... | --distance D,...)\n"
        "               [--derivatives] [--exact] [--format csv|json] [-o OUT]\n"
-       "pathrail eval FILE [--path NAME] --nearest X,Y,Z[,X,Y,Z...] [--ambiguity T] [--format csv|json]\n"
+       "pathrail eval FILE [--path NAME] --nearest X,Y,Z[,X,Y,Z...] [--ambiguity T] [--max-work N]\n"
+       "               [--format csv|json]\n"
        "               [-o OUT]\n"
        "  --param     global parameter: segment i covers [i, i+1]; outside [0, n] is bad input on\n"
        "              an open path and wraps on a closed one\n"
@@ -62,7 +63,8 @@ const std::vector<Verb>& verbs() {
        "              qx,qy,qz (the point), distance (along the path), segment, u, px,py,pz (the\n"
        "              closest point), separation (from the point to it), ambiguous (1 when several\n"
        "              distinct minima are within T of the best: the center of a circle), minima\n"
-       "              (how many); --ambiguity T in world units (default 1e-3 of the path length)\n",
+       "              (how many); --ambiguity T in world units (default 1e-3 of the path length)\n"
+       "  --max-work N  budget of --nearest: points x path segments (default 67108864; more is exit 1)\n",
        run_eval},
       {"flatten", "turn every path into a polyline within a tolerance (adaptive)",
        "pathrail flatten FILE --tolerance T [--max-length L] [--max-depth D] [--max-points N] [--stats]\n"
@@ -99,7 +101,7 @@ const std::vector<Verb>& verbs() {
        run_subdivide},
       {"edit", "move, insert or remove a path's points live (only the touched segments re-bake)",
        "pathrail edit FILE [--path NAME] (--move K X,Y,Z | --insert K X,Y,Z | --remove K | --insert-at D)...\n"
-       "              [--stats] -o OUT\n"
+       "              [--stats] [--max-work N] -o OUT\n"
        "  Applies the edits in order to one path (the only one, or --path NAME) through the live\n"
        "  editing API, which re-bakes only the segments each edit touches, and writes the file with\n"
        "  the edited path (the other paths and the rails unchanged).\n"
@@ -113,6 +115,7 @@ const std::vector<Verb>& verbs() {
        "  X,Y for a 2D path. Markers and keys placed at knots follow their knots; a rail keyed at a\n"
        "  removed knot, or no longer valid on the edited path, is dropped (a warning on stderr).\n"
        "  --stats           one stderr line per edit: how many segments it re-baked\n"
+       "  --max-work N      budget: edits x (the path's points + 1) (default 1073741824; more is exit 1)\n"
        "  A bad edit (index out of range, non-finite, too few points left, times no longer\n"
        "  increasing, a repeated point the kind cannot take) is exit 1, naming the edit; nothing is\n"
        "  written.\n",

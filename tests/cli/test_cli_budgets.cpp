@@ -144,6 +144,24 @@ TEST_CASE("cli budget: flatten and subdivide --max-points, at the output's point
   CHECK(run_cli("subdivide " + file + " --levels 3 --max-points x").exit_code == 2);
 }
 
+TEST_CASE("cli budget: eval --nearest and edit --max-work, at points x segments (edits x points) and one under") {
+  const std::string file = write_temp_file(
+      "budget_line4.json", R"({"pathrail": 1, "paths": [{"name": "l", "kind": "linear", "points": [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 0, 0]]}]})");
+  // 2 query points x 3 segments = 6.
+  CHECK(run_cli("eval " + file + " --nearest 0,1,0,2,2,0 --max-work 6").exit_code == 0);
+  const CliResult near = run_cli("eval " + file + " --nearest 0,1,0,2,2,0 --max-work 5");
+  CHECK(near.exit_code == 1);
+  CHECK(has(near.err, "budget_line4.json: --nearest: 2 points x 3 segments of 'l' = 6, more than the budget of 5 (--max-work)"));
+  CHECK(run_cli("eval " + file + " --param 1 --max-work 5").exit_code == 2);
+  // 2 edits x (4 points + 1) = 10.
+  const std::string out = file + ".edited.json";
+  CHECK(run_cli("edit " + file + " --move 1 1,1,0 --remove 3 --max-work 10 -o " + out).exit_code == 0);
+  const CliResult over = run_cli("edit " + file + " --move 1 1,1,0 --remove 3 --max-work 9 -o " + out + ".2");
+  CHECK(over.exit_code == 1);
+  CHECK(has(over.err, "budget_line4.json: /paths/0: 2 edits x 5 (the path's points + 1) = 10, more than the budget of 9 (--max-work)"));
+  CHECK_FALSE(file_exists(out + ".2"));
+}
+
 // Peak resident memory of `command` (run by sh) and its output size, measured in a forked child so
 // that earlier children of this test process do not count (ru_maxrss of RUSAGE_CHILDREN is a max
 // over every child waited for).
