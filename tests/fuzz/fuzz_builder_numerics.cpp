@@ -125,8 +125,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double x = in.moderate(), y = in.moderate(), z = in.moderate();  // in this order
     rail.orientation.up = glm::dvec3(x, y, z);
   }
+  // The timing from hostile numbers too (a denormal duration, a huge ease, distance keys across
+  // the whole double range): accepted ones must still sample finite.
+  switch ((mode >> 4) % 4) {
+    case 1:
+      rail.timing.mode = pathrail::TimingMode::kSpeed;
+      rail.timing.speed = std::fabs(in.wild());
+      break;
+    case 2:
+      rail.timing.mode = pathrail::TimingMode::kDuration;
+      rail.timing.duration = std::fabs(in.wild());
+      if ((mode & 0x40u) != 0) {
+        rail.timing.ease.kind = pathrail::Ease::Kind::kCubicBezier;
+        const double x1 = in.u8() / 255.0, y1 = in.wild(), x2 = in.u8() / 255.0, y2 = in.wild();
+        rail.timing.ease.bezier = {x1, y1, x2, y2};
+      }
+      break;
+    case 3: {
+      rail.timing.mode = pathrail::TimingMode::kDistanceKeys;
+      const double t0 = in.wild(), t1 = in.wild();
+      rail.timing.distance_keys = {{t0, 0.0}, {t1, 0.0}};
+      break;
+    }
+    default: break;  // keys
+  }
   pathrail::Result<pathrail::BakedRail> baked = pathrail::build_rail(rail, raw);
-  if (!baked) return 0;  // e.g. a zero up vector; the rail's own rules
+  if (!baked) return 0;  // e.g. a zero up vector, an overflowing timing; the rail's own rules
   const pathrail::BakedRail& r = baked.value();
   fuzz::note("rail built");
   for (double q : params) {
@@ -136,6 +160,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(fuzz::unit(s.transform.rotation));
     FUZZ_CHECK(fuzz::finite(s.velocity) && fuzz::finite(s.angular_velocity));
     FUZZ_CHECK(std::isfinite(s.distance) && s.distance >= 0.0 && s.distance <= L);
+    FUZZ_CHECK(std::isfinite(s.yfov) && std::isfinite(s.znear) && std::isfinite(s.zfar));
+    FUZZ_CHECK(std::isfinite(s.time) || !std::isfinite(t));  // the time column is the time asked
   }
   return 0;
 }

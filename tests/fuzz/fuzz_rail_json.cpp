@@ -73,7 +73,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                             std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY, extra};
     for (double t : times) {
       const pathrail::RailSample s = set->sample(i, t, nullptr, pathrail::SampleFields::kVelocities);
+      // Every output column of an accepted input is finite and the rotation is never zero.
       check(finite(s.transform.position) && std::isfinite(s.distance));
+      check(finite(s.transform.scale) && finite(s.velocity) && finite(s.angular_velocity));
+      check(std::isfinite(s.yfov) && std::isfinite(s.znear) && std::isfinite(s.zfar));
+      check(std::isfinite(s.time) || !std::isfinite(t));
       const glm::dquat& q = s.transform.rotation;
       check(std::fabs(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z - 1.0) < 1e-9);
     }
