@@ -18,6 +18,7 @@ add_executable(pathrail
   drawing_support.cpp
   svg_export.cpp
   cmd_gltf.cpp
+  cmd_gltf_inspect.cpp
 )
 target_link_libraries(pathrail PRIVATE pathrail::tools pathrail::json pathrail::gltf nlohmann_json::nlohmann_json)
 target_compile_definitions(pathrail PRIVATE PATHRAIL_SAMPLES_DATA="${PROJECT_SOURCE_DIR}/samples/data")

@@ -1,4 +1,5 @@
 #include "cli_common.hpp"
+#include "cmd_gltf.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -232,6 +233,8 @@ std::string file_error_line(const std::string& filename, const Status& s) {
 }
 
 RailFile load_rail_file(const std::string& filename) {
+  // A glTF file (by its name) is read as one: its animated nodes become paths and rails.
+  if (is_gltf_filename(filename)) return load_gltf_rail_file(filename);
   ImportReport report;
   Result<RailFile> file = read_rail_file(filename, JsonReadOptions{}, &report);
   for (const std::string& w : report.warnings) std::cerr << filename << ": warning: " << w << "\n";

@@ -1,4 +1,4 @@
-// pathrail convert FILE --to bezier [-o OUT]
+// pathrail convert FILE --to bezier|rail|svg|gltf [-o OUT]
 #include <string>
 
 #include "budget_options.hpp"
@@ -40,12 +40,20 @@ int run_convert(const Argv& argv) {
     emit(args.value("-o"), text.value());
     return kExitOk;
   }
+  if (*to == "rail") {
+    // A glTF file's animated nodes as a rail file (load_rail_file converts), or a rail file rewritten.
+    const RailFile file = load_rail_file(filename);
+    Result<std::string> text = write_rail_json(file);
+    if (!text) input_error(filename + ": " + text.status().to_string());
+    emit(args.value("-o"), text.value());
+    return kExitOk;
+  }
   if (*to == "svg") return convert_to_svg(args, filename);
   if (*to == "gltf") return convert_to_gltf(args, filename);
   if (args.has("--fps")) usage_error("--fps goes with --to gltf");
   for (const std::string& flag : svg_value_flags())
     if (args.has(flag)) usage_error(flag + " goes with --to svg");
-  usage_error("--to " + *to + ": unknown target (this build converts to: bezier, svg, gltf)");
+  usage_error("--to " + *to + ": unknown target (this build converts to: bezier, rail, svg, gltf)");
 }
 
 }  // namespace pathrail::cli

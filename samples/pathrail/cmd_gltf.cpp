@@ -1,9 +1,11 @@
 // glTF in the `pathrail` verbs (see cmd_gltf.hpp).
 #include "cmd_gltf.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,84 @@ void parse_axes(const Args& args, GltfUpAxis* up_axis, double* unit_scale) {
     *unit_scale = *f;
   }
 }
+
+// The pose's nodes, and the camera nodes it does not move but whose camera it animates (at their
+// rest transform), in ascending node index.
+std::vector<GltfNodePose> with_camera_nodes(const GltfDocument& doc, const GltfAnimationPose& pose) {
+  std::vector<GltfNodePose> nodes = pose.nodes;
+  for (const GltfCameraPose& c : pose.cameras) {
+    for (std::size_t n = 0; n < doc.nodes.size(); ++n) {
+      if (doc.nodes[n].camera != c.camera) continue;
+      const int node = static_cast<int>(n);
+      if (std::any_of(nodes.begin(), nodes.end(), [&](const GltfNodePose& p) { return p.node == node; })) continue;
+      GltfNodePose p;
+      p.node = node;
+      p.transform = doc.nodes[n].rest;
+      nodes.push_back(p);
+    }
+  }
+  std::sort(nodes.begin(), nodes.end(), [](const GltfNodePose& a, const GltfNodePose& b) { return a.node < b.node; });
+  return nodes;
+}
+
+// The camera values of `node` at the pose (its camera's rest values where not animated), or null
+// when the node has no camera. An infinite zfar (absent) is 0, as in the file.
+const GltfCamera* camera_values(const GltfDocument& doc, const GltfAnimationPose& pose, int node) {
+  const int camera = doc.nodes[static_cast<std::size_t>(node)].camera;
+  if (camera < 0) return nullptr;
+  for (const GltfCameraPose& c : pose.cameras)
+    if (c.camera == camera) return &c.values;
+  return &doc.cameras[static_cast<std::size_t>(camera)];
+}
+
+// "<animation>/<node>", made unique within the file by the node's index when names repeat.
+std::string rail_name(const GltfDocument& doc, std::size_t a, int node, const std::set<std::string>& taken) {
+  const std::string& animation = doc.animations[a].name;
+  const std::string& node_name = doc.nodes[static_cast<std::size_t>(node)].name;
+  std::string name = (animation.empty() ? "animation " + std::to_string(a) : animation) + "/" +
+                     (node_name.empty() ? "node " + std::to_string(node) : node_name);
+  if (taken.count(name)) name += " #" + std::to_string(a) + "." + std::to_string(node);
+  return name;
+}
+
+// The nodes an animation moves or whose camera it animates, ascending.
+std::set<int> converted_nodes(const GltfDocument& doc, const GltfAnimation& anim) {
+  std::set<int> nodes;
+  for (const GltfChannel& ch : anim.channels) {
+    if (ch.node >= 0 && ch.path != GltfTargetPath::kWeights) nodes.insert(ch.node);
+    if (ch.path == GltfTargetPath::kCameraProperty)
+      for (std::size_t n = 0; n < doc.nodes.size(); ++n)
+        if (doc.nodes[n].camera == ch.camera) nodes.insert(static_cast<int>(n));
+  }
+  return nodes;
+}
+
 }  // namespace
+
+RailFile load_gltf_rail_file(const std::string& filename, const Args* args) {
+  GltfReadOptions read_options;
+  if (args) parse_axes(*args, &read_options.up_axis, &read_options.unit_scale);
+  Result<GltfDocument> doc = read_gltf_file(filename, read_options);
+  if (!doc) input_error(file_error_line(filename, doc.status()));
+  for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
+  RailFile file;
+  std::set<std::string> taken;
+  for (std::size_t a = 0; a < doc->animations.size(); ++a) {
+    for (int node : converted_nodes(doc.value(), doc->animations[a])) {
+      Result<GltfRail> rail = gltf_node_to_rail(doc.value(), a, node);
+      if (!rail) input_error(filename + ": " + rail.status().to_string());
+      const std::string name = rail_name(doc.value(), a, node, taken);
+      taken.insert(name);
+      for (const std::string& w : rail->warnings)
+        std::fprintf(stderr, "%s: warning: animations[%zu], node %d: %s\n", filename.c_str(), a, node, w.c_str());
+      rail->path.name = rail->rail.name = rail->rail.path = name;
+      file.paths.push_back(std::move(rail->path));
+      file.rails.push_back(std::move(rail->rail));
+    }
+  }
+  if (file.rails.empty()) input_error(filename + ": animations: nothing in the file is animated (no node to make a rail of)");
+  return file;
+}
 
 void write_rails_gltf(const RailSet& set, const std::string& filename) {
   const Status s = write_gltf_file(set, filename);
@@ -93,9 +172,16 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
     frames = static_cast<long long>(last) + 1;
   }
   if (frames > 100000000) usage_error("too many frames (more than 1e8)");
-  const std::vector<std::string> columns = {"frame", "time", "node", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
+  std::vector<std::string> columns = {"frame", "time", "node", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
+  // --camera: yfov, znear, zfar appended, on the rows of camera nodes (also those that only zoom);
+  // other nodes' rows leave them empty.
+  const bool camera = args.has("--camera");
+  if (camera) columns.insert(columns.end(), {"yfov", "znear", "zfar"});
   Table table;
   table.columns = columns;
+  std::string csv;
+  for (std::size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c];
+  csv += "\n";
   std::string json = "{\"columns\": [";
   for (const std::string& c : columns) json += json_string(c) + ", ";
   json += "\"weights\"], \"rows\": [";
@@ -103,11 +189,19 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
   for (long long k = 0; k < frames; ++k) {
     const double time = t0 + static_cast<double>(k) / fps;
     const GltfAnimationPose pose = sample_gltf_animation(doc.value(), static_cast<std::size_t>(index), time);
-    for (const GltfNodePose& p : pose.nodes) {
+    const std::vector<GltfNodePose> nodes = camera ? with_camera_nodes(doc.value(), pose) : pose.nodes;
+    for (const GltfNodePose& p : nodes) {
       const Transform& x = p.transform;
       std::vector<double> row = {static_cast<double>(k), time, static_cast<double>(p.node), x.position.x, x.position.y,
                                  x.position.z, x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w, x.scale.x, x.scale.y,
                                  x.scale.z};
+      const GltfCamera* values = camera ? camera_values(doc.value(), pose, p.node) : nullptr;
+      if (values) row.insert(row.end(), {values->yfov, values->znear, values->zfar});
+      if (camera && format == "csv") {
+        for (std::size_t c = 0; c < row.size(); ++c) csv += (c ? "," : "") + format_number(row[c]);
+        csv += values ? "\n" : ",,,\n";
+        continue;
+      }
       if (format == "json") {
         json += first_row ? "\n  [" : ",\n  [";
         first_row = false;
@@ -121,7 +215,7 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
     }
   }
   json += "\n]}\n";
-  emit(args.value("-o"), format == "csv" ? table.to_csv() : json);
+  emit(args.value("-o"), format == "csv" ? (camera ? csv : table.to_csv()) : json);
   return kExitOk;
 }
 

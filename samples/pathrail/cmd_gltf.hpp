@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "pathrail/json.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 
 namespace pathrail::cli {
@@ -22,6 +23,15 @@ int convert_to_gltf(const Args& args, const std::string& filename);
 /// columns frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz; json adds each node's morph `weights`.
 int sample_gltf(const Args& args, const std::string& filename, double fps, std::optional<double> start,
                 long long frames, std::optional<double> duration, const std::string& format);
+
+/// A glTF file as a rail file: every animation's animated nodes (moved, or whose camera it animates)
+/// as paths and rails named "<animation>/<node>" (gltf_node_to_rail: translation keys as the path,
+/// the rest as time-keyed channels). `args` may give --up and --unit-scale. Bad input exits 1.
+RailFile load_gltf_rail_file(const std::string& filename, const Args* args = nullptr);
+
+/// `inspect FILE.glb|.gltf [--json]`: the asset's animations (channels, targets, interpolation,
+/// key counts, time spans, duration), its nodes (what animates them, camera) and cameras.
+int inspect_gltf(const Args& args, const std::string& filename);
 
 /// Writes every rail of `set` to `filename` (.glb or .gltf); bad input (exit 1) on failure.
 void write_rails_gltf(const RailSet& set, const std::string& filename);

@@ -6,6 +6,7 @@
 
 #include "budget_options.hpp"
 #include "cli_common.hpp"
+#include "cmd_gltf.hpp"
 #include "commands.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/tools/continuity.hpp"
@@ -180,6 +181,7 @@ int run_inspect(const Argv& argv) {
     options.tolerance = *v;
   }
   const std::string& filename = args.positional()[0];
+  if (is_gltf_filename(filename)) return inspect_gltf(args, filename);
   const BuildOptions budgets = build_budget_options(args);
   const RailFile file = load_rail_file(filename);
   Result<RailSet> set = build_rail_set(file.paths, file.rails, budgets);
