@@ -107,7 +107,8 @@ TEST_CASE("accessor extents, strides and alignment are checked") {
   j["accessors"][1]["sparse"] = {{"count", 1},
                                  {"indices", {{"bufferView", 4}, {"componentType", 5125}}},
                                  {"values", {{"bufferView", 4}}}};
-  expect_error(j, ErrorCode::kUnsupported, "animations[0].samplers[0].output", "sparse");
+  // Sparse accessors are read (test_gltf_sparse.cpp has every rule); this one's values do not fit.
+  expect_error(j, ErrorCode::kOutOfRange, "accessors[1].sparse.values", "do not fit in bufferViews[4]");
 }
 
 TEST_CASE("a buffer view past its buffer is refused") {

@@ -65,6 +65,47 @@ Status check_array_indices(const json& doc, const char* array, std::initializer_
   return Status();
 }
 
+// accessor.sparse as tinygltf 2.7.0 reads it: it only parses the object (the substitutions are
+// applied and checked by the loader, gltf_accessors.cpp), but it reads count, the two bufferViews,
+// the byteOffsets and the componentType with static_cast<int> (2^32 + 1 becomes 1) and fails
+// with an unlocated message when one is missing. So: an object; count, indices.bufferView,
+// indices.componentType and values.bufferView present; every one of those fields and the
+// optional byteOffsets an integer in 0 .. 2^31-1.
+Status check_sparse(const json& accessor, const std::string& aw) {
+  if (!accessor.is_object()) return Status();
+  const auto it = accessor.find("sparse");
+  if (it == accessor.end()) return Status();
+  const std::string sw = aw + ".sparse";
+  if (!it->is_object()) return fail(ErrorCode::kWrongType, sw, "expected an object");
+  const auto integer = [](const json& obj, const char* key, const std::string& where, bool required) {
+    if (!obj.contains(key))
+      return required ? fail(ErrorCode::kMissingField, where + "." + key, "missing") : Status();
+    if (!is_index(obj[key])) return fail(ErrorCode::kWrongType, where + "." + key, "expected an integer in 0 .. 2^31-1");
+    return Status();
+  };
+  if (Status s = integer(*it, "count", sw, true); !s) return s;
+  for (const char* part : {"indices", "values"}) {
+    const std::string pw = sw + "." + part;
+    const auto p = it->find(part);
+    if (p == it->end()) return fail(ErrorCode::kMissingField, pw, "missing");
+    if (!p->is_object()) return fail(ErrorCode::kWrongType, pw, "expected an object");
+    if (!p->contains("bufferView")) return fail(ErrorCode::kMissingField, pw + ".bufferView", "missing");
+    if (Status s = check_index_field(*p, "bufferView", pw); !s) return s;
+    if (Status s = integer(*p, "byteOffset", pw, false); !s) return s;
+    if (std::string(part) == "indices")
+      if (Status s = integer(*p, "componentType", pw, true); !s) return s;
+  }
+  return Status();
+}
+
+Status check_accessors_sparse(const json& doc) {
+  const auto it = doc.find("accessors");
+  if (it == doc.end() || !it->is_array()) return Status();  // check_array_indices reports a non-array
+  for (std::size_t i = 0; i < it->size(); ++i)
+    if (Status s = check_sparse((*it)[i], idx("accessors", i)); !s) return s;
+  return Status();
+}
+
 // Every sampler of an animation: an object with index fields input and output, and a string
 // interpolation when given.
 Status check_samplers(const json& samplers, const std::string& where) {
@@ -201,6 +242,13 @@ Status check_buffer_references(const json& doc, std::size_t buffer_count) {
         return fail(ErrorCode::kOutOfRange, idx("accessors", i) + ".bufferView",
                     "bufferView " + a["bufferView"].dump() + " does not exist (" + std::to_string(view_count) +
                         " bufferViews)");
+      if (!a.is_object() || !a.contains("sparse")) continue;
+      for (const char* part : {"indices", "values"}) {  // shapes checked by the pre-pass
+        const json& v = a["sparse"][part]["bufferView"];
+        if (v.get<std::uint64_t>() >= view_count)
+          return fail(ErrorCode::kOutOfRange, idx("accessors", i) + ".sparse." + part + ".bufferView",
+                      "bufferView " + v.dump() + " does not exist (" + std::to_string(view_count) + " bufferViews)");
+      }
     }
   }
   return Status();
@@ -227,6 +275,7 @@ Status check_structure(std::string_view text, int max_depth) {
 Status prepass(json* doc, Prepass* out) {
   if (!doc->is_object()) return fail(ErrorCode::kWrongType, "", "the glTF JSON is not an object");
   if (Status s = check_array_indices(*doc, "accessors", {"bufferView"}); !s) return s;
+  if (Status s = check_accessors_sparse(*doc); !s) return s;
   if (Status s = check_array_indices(*doc, "bufferViews", {"buffer"}); !s) return s;
   if (Status s = check_array_indices(*doc, "nodes", {"camera", "mesh", "skin"}); !s) return s;
 
