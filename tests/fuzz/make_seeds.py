@@ -7,7 +7,8 @@
   tests/fuzz/corpus/gltf_import/       the sample files of tests/data/gltf (external buffers
                                        embedded as data: URIs, since the target has no file
                                        system) and bad variants of them (truncated, wrong counts,
-                                       bad indices, non-finite values, bad GLB headers)
+                                       bad indices, non-finite values, bad GLB headers); sparse
+                                       accessors, valid and one bad variant per rule
 
 The numeric encodings mirror fuzz_support.hpp (Bytes, decode_path): a header byte (kind = byte % 6,
 0x08 closed, 0x10 clamp ends, 0x20 2D), a layout byte (0x01 hermite tangents, 0x02 in/out tangents,
@@ -241,6 +242,87 @@ def gltf_seeds():
     return seeds
 
 
+def sparse_doc(indices=(1, 3), index_format="H", values=(10, 11, 12, 30, 31, 32), with_base=True, rotation=False):
+    """A translation (or rotation) animated over 5 keys whose output accessor is sparse (3.6.2.3):
+    base element e (e, 2e, -e) from bufferView 1 (zeros without it), elements `indices` (packed as
+    `index_format`: B, H or I) replaced by `values`. After tests/gltf/sparse_files.hpp."""
+    blocks = [struct.pack("<5f", 0, 1, 2, 3, 4)]
+    if rotation:
+        blocks.append(struct.pack("<20h", *([0, 0, 0, 32767] * 5)))
+    else:
+        blocks.append(struct.pack("<15f", *[c for e in range(5) for c in (e, 2 * e, -e)]))
+    blocks.append(struct.pack("<%d%s" % (len(indices), index_format), *indices))
+    blocks.append(struct.pack("<%d%s" % (len(values), "h" if rotation else "f"), *values))
+    data, views = b"", []
+    for block in blocks:
+        data += b"\0" * (-len(data) % 4)
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(block)})
+        data += block
+    component = {"B": 5121, "H": 5123, "I": 5125}[index_format]
+    output = {"componentType": 5122 if rotation else 5126, "count": 5, "type": "VEC4" if rotation else "VEC3",
+              "sparse": {"count": len(indices), "indices": {"bufferView": 2, "componentType": component},
+                         "values": {"bufferView": 3}}}
+    if rotation:
+        output["normalized"] = True
+    if with_base:
+        output["bufferView"] = 1
+    return {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+        "bufferViews": views,
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 5, "type": "SCALAR", "min": [0], "max": [4]},
+                      output],
+        "nodes": [{"name": "moved"}],
+        "animations": [{"samplers": [{"input": 0, "output": 1, "interpolation": "LINEAR"}],
+                        "channels": [{"sampler": 0, "target": {"node": 0,
+                                                               "path": "rotation" if rotation else "translation"}}]}],
+    }
+
+
+def sparse_seeds():
+    """Sparse accessors, valid (every index type, no base, a GLB, normalized rotations) and one bad
+    variant per rule of tests/gltf/test_gltf_sparse.cpp."""
+    seeds = {}
+
+    def add(name, doc):
+        seeds[name + ".gltf"] = json.dumps(doc).encode()
+
+    def bad(name, change, **kwargs):
+        doc = sparse_doc(**kwargs)
+        change(doc)
+        add("bad_sparse_" + name, doc)
+
+    def sparse(doc):
+        return doc["accessors"][1]["sparse"]
+
+    add("sparse_ushort", sparse_doc())
+    add("sparse_ubyte_no_base", sparse_doc(indices=(0, 4), index_format="B", values=(1, 2, 3, 5, 6, 7), with_base=False))
+    add("sparse_uint_all", sparse_doc(indices=(0, 1, 2, 3, 4), index_format="I", values=tuple(range(100, 115))))
+    add("sparse_rotation_normalized", sparse_doc(indices=(1, 2), rotation=True,
+                                                 values=(0, 23170, 0, 23170, -32768, 0, 0, 0)))
+    doc = sparse_doc()
+    data = base64.b64decode(doc["buffers"][0].pop("uri").split(",", 1)[1])
+    seeds["sparse_ushort.glb"] = glb_join(doc, data)
+    bad("index_out_of_range", lambda d: None, indices=(1, 5))
+    bad("index_not_increasing", lambda d: None, indices=(3, 1))
+    bad("index_repeated", lambda d: None, indices=(2, 2), index_format="B")
+    bad("index_type_float", lambda d: sparse(d)["indices"].update(componentType=5126))
+    bad("count_zero", lambda d: sparse(d).update(count=0))
+    bad("count_over_accessor", lambda d: None, indices=(0, 1, 2, 3, 4, 5), values=(1,) * 18)
+    bad("count_past_view", lambda d: sparse(d).update(count=3))
+    bad("offset_past_view", lambda d: sparse(d)["indices"].update(byteOffset=(1 << 31) - 2))
+    bad("offset_2p32", lambda d: sparse(d)["values"].update(byteOffset=1 << 32))
+    bad("count_2p32", lambda d: sparse(d).update(count=(1 << 32) + 2))
+    bad("offset_misaligned", lambda d: sparse(d)["values"].update(byteOffset=2))
+    bad("missing_view", lambda d: sparse(d)["indices"].pop("bufferView"))
+    bad("missing_values", lambda d: sparse(d).pop("values"))
+    bad("view_out_of_range", lambda d: sparse(d)["values"].update(bufferView=9))
+    bad("view_stride", lambda d: d["bufferViews"][2].update(byteStride=4))
+    bad("not_object", lambda d: d["accessors"][1].update(sparse=[]))
+    return seeds
+
+
 def write(target, seeds):
     folder = os.path.join(CORPUS, target)
     os.makedirs(folder, exist_ok=True)
@@ -254,7 +336,7 @@ def main():
     write("builder_numerics", {**numeric_paths(hostile=True), **hostile_paths()})
     write("arc_length", {k: v for k, v in paths.items() if not k.startswith("step")})
     write("export_roundtrip", roundtrip_seeds())
-    write("gltf_import", gltf_seeds())
+    write("gltf_import", {**gltf_seeds(), **sparse_seeds()})
 
 
 if __name__ == "__main__":
