@@ -59,6 +59,7 @@ if(TinyGLTF_FOUND)
     gltf/src/gltf_convert_animations.cpp
     gltf/src/gltf_frame.cpp
     gltf/src/gltf_sample.cpp
+    gltf/src/gltf_player.cpp
     gltf/src/gltf_rail.cpp
     gltf/src/gltf_export.cpp
   )

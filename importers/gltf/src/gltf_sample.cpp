@@ -1,7 +1,8 @@
 // glTF animation sampling exactly per the glTF 2.0 specification (3.11, Appendix C).
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <utility>
+#include <vector>
 
 #include "pathrail/gltf.hpp"
 
@@ -63,59 +64,20 @@ void sample_gltf_sampler(const GltfSampler& s, bool rotation, double time, doubl
 
 GltfAnimationPose sample_gltf_animation(const GltfDocument& doc, std::size_t animation, double time) {
   PATHRAIL_ASSERT(animation < doc.animations.size(), "animation index out of range");
-  const GltfAnimation& anim = doc.animations[animation];
-  std::set<int> nodes, cameras;
-  for (const GltfChannel& ch : anim.channels) {
-    if (ch.node >= 0) nodes.insert(ch.node);
-    if (ch.camera >= 0) cameras.insert(ch.camera);
-  }
+  // One frame of a player built for this call (without its tables by node index, which would
+  // cost a pass over every node of the document).
+  const GltfAnimationPlayer player = GltfAnimationPlayer::build(doc, animation, false);
+  GltfPlayerFrame frame = player.make_frame();
+  player.sample(time, frame);
   GltfAnimationPose pose;
-  for (int n : nodes) {
-    const GltfNode& node = doc.nodes[static_cast<std::size_t>(n)];
-    pose.nodes.push_back({n, node.rest, node.weights});
+  pose.nodes.reserve(player.node_count());
+  for (std::size_t s = 0; s < player.node_count(); ++s) {
+    const auto first = frame.weights.begin() + static_cast<long>(player.weight_offset(s));
+    pose.nodes.push_back({player.node(s), frame.transforms[s],
+                          std::vector<double>(first, first + static_cast<long>(player.weight_count(s)))});
   }
-  for (int c : cameras) pose.cameras.push_back({c, doc.cameras[static_cast<std::size_t>(c)]});
-  double buf[4];
-  for (const GltfChannel& ch : anim.channels) {
-    const GltfSampler& s = anim.samplers[ch.sampler];
-    if (ch.node >= 0) {
-      GltfNodePose& p = *std::find_if(pose.nodes.begin(), pose.nodes.end(), [&](const GltfNodePose& x) { return x.node == ch.node; });
-      switch (ch.path) {
-        case GltfTargetPath::kTranslation:
-          sample_gltf_sampler(s, false, time, buf);
-          p.transform.position = glm::dvec3(buf[0], buf[1], buf[2]);
-          break;
-        case GltfTargetPath::kScale:
-          sample_gltf_sampler(s, false, time, buf);
-          p.transform.scale = glm::dvec3(buf[0], buf[1], buf[2]);
-          break;
-        case GltfTargetPath::kRotation:
-          sample_gltf_sampler(s, true, time, buf);
-          p.transform.rotation = glm::dquat(buf[3], buf[0], buf[1], buf[2]);  // stored x, y, z, w
-          break;
-        case GltfTargetPath::kWeights:
-          p.weights.assign(s.components, 0.0);
-          sample_gltf_sampler(s, false, time, p.weights.data());
-          break;
-        case GltfTargetPath::kCameraProperty: break;
-      }
-    } else if (ch.camera >= 0) {
-      GltfCamera& cam = std::find_if(pose.cameras.begin(), pose.cameras.end(), [&](const GltfCameraPose& x) {
-                          return x.camera == ch.camera;
-                        })->values;
-      sample_gltf_sampler(s, false, time, buf);
-      switch (ch.property) {
-        case GltfCameraProperty::kYfov: cam.yfov = buf[0]; break;
-        case GltfCameraProperty::kAspectRatio: cam.aspect_ratio = buf[0]; break;
-        case GltfCameraProperty::kPerspectiveZnear:
-        case GltfCameraProperty::kOrthoZnear: cam.znear = buf[0]; break;
-        case GltfCameraProperty::kPerspectiveZfar:
-        case GltfCameraProperty::kOrthoZfar: cam.zfar = buf[0]; break;
-        case GltfCameraProperty::kXmag: cam.xmag = buf[0]; break;
-        case GltfCameraProperty::kYmag: cam.ymag = buf[0]; break;
-      }
-    }
-  }
+  pose.cameras.reserve(player.camera_count());
+  for (std::size_t c = 0; c < player.camera_count(); ++c) pose.cameras.push_back({player.camera(c), std::move(frame.cameras[c])});
   return pose;
 }
 

@@ -305,4 +305,100 @@ Status write_gltf_file(const RailSet& set, const std::string& filename, GltfExpo
 Status write_gltf_file(const std::vector<const BakedRail*>& rails, const std::string& filename,
                        GltfExportOptions options = {});
 
+// ----- playing an animation frame after frame ----------------------------------------------------
+
+/// Caller-side storage for one frame of a GltfAnimationPlayer, sized once by
+/// GltfAnimationPlayer::make_frame (which fills it with the rest values); every sample() then
+/// overwrites it in place without allocating.
+struct GltfPlayerFrame {
+  /// One per animated node, in slot order: ascending node index, as GltfAnimationPose::nodes.
+  std::vector<Transform> transforms;
+  /// The morph weights of every animated node, slot after slot: node slot i has
+  /// GltfAnimationPlayer::weight_count(i) numbers from GltfAnimationPlayer::weight_offset(i).
+  std::vector<double> weights;
+  /// One per animated camera, ascending camera index, as GltfAnimationPose::cameras.
+  std::vector<GltfCamera> cameras;
+};
+
+/// Plays one animation of a document: built once from (doc, animation), it resolves every channel
+/// to its target's slot and its sampler, and keeps the rest values of the animated nodes and
+/// cameras; then sample(time, frame) writes the whole animated state at `time` into caller
+/// storage with no allocation, no lookup by node and a cost that depends only on the animation's
+/// channels and keys (O(channels x log keys)), not on how many nodes the document has.
+///
+/// The values are those of sample_gltf_animation, bit for bit (which plays through a player
+/// itself): per animated node its rest transform and weights with the animated channels
+/// replaced, per animated camera its values with the animated properties replaced.
+///
+/// The player refers to the document's samplers: `doc` must outlive the player and not change.
+/// A built player is immutable; sample() is const and may run on many threads at once, each into
+/// its own frame.
+class GltfAnimationPlayer {
+ public:
+  /// An empty player (no animation, no slots; sample() writes nothing).
+  GltfAnimationPlayer() = default;
+
+  /// The player of doc.animations[animation]; kOutOfRange when there is no such animation.
+  static Result<GltfAnimationPlayer> create(const GltfDocument& doc, std::size_t animation);
+
+  /// Animated nodes (slots of GltfPlayerFrame::transforms).
+  std::size_t node_count() const noexcept { return nodes_.size(); }
+  /// The node index of node slot `slot` (< node_count()).
+  int node(std::size_t slot) const noexcept { return nodes_[slot]; }
+  /// The slot of node `node`, or -1 when the animation does not drive it (or there is no such
+  /// node). O(1): a table indexed by node, built with the player.
+  int node_slot(int node) const noexcept;
+  /// Morph weights of node slot `slot`: weight_count(slot) numbers from weight_offset(slot) in
+  /// GltfPlayerFrame::weights (0 for a node without morph weights).
+  std::size_t weight_offset(std::size_t slot) const noexcept { return weight_offsets_[slot]; }
+  std::size_t weight_count(std::size_t slot) const noexcept { return weight_offsets_[slot + 1] - weight_offsets_[slot]; }
+  /// All the weights of a frame (the size of GltfPlayerFrame::weights).
+  std::size_t weight_total() const noexcept { return rest_weights_.size(); }
+  /// Animated cameras (slots of GltfPlayerFrame::cameras).
+  std::size_t camera_count() const noexcept { return cameras_.size(); }
+  /// The camera index of camera slot `slot` (< camera_count()).
+  int camera(std::size_t slot) const noexcept { return cameras_[slot]; }
+  /// The slot of camera `camera`, or -1 when the animation does not drive it. O(1).
+  int camera_slot(int camera) const noexcept;
+  /// The animation's clock: its largest input time, seconds.
+  double duration() const noexcept { return duration_; }
+
+  /// A frame sized for this player and holding the rest values (it allocates: call it once).
+  GltfPlayerFrame make_frame() const;
+
+  /// Samples every channel at `time` (seconds; each sampler clamps, NaN gives its first key, as
+  /// sample_gltf_sampler) into `frame`: every slot gets its rest values, then the animated ones.
+  /// Allocation-free. `frame` must have this player's sizes (make_frame): a frame of other sizes
+  /// is an assert, and (asserts off) is left unchanged.
+  void sample(double time, GltfPlayerFrame& frame) const noexcept;
+
+  /// The same into raw storage: `transforms` has node_count() elements, `weights` weight_total()
+  /// numbers, `cameras` camera_count() cameras (each may be null when its count is 0). The cameras'
+  /// names are not written (only their numbers and projection kind).
+  void sample(double time, Transform* transforms, double* weights, GltfCamera* cameras) const noexcept;
+
+ private:
+  // One channel, resolved: its sampler, and where its values go.
+  struct Target {
+    const GltfSampler* sampler = nullptr;
+    GltfTargetPath path = GltfTargetPath::kTranslation;
+    GltfCameraProperty property = GltfCameraProperty::kYfov;
+    std::size_t slot = 0;            // node slot, or camera slot for kCameraProperty
+    std::size_t weight_offset = 0;   // kWeights: first weight in the frame
+  };
+  friend GltfAnimationPose sample_gltf_animation(const GltfDocument& doc, std::size_t animation, double time);
+  // The player without the O(1) tables by node and camera index (what one sample_gltf_animation
+  // call needs: its cost stays independent of the document's node count).
+  static GltfAnimationPlayer build(const GltfDocument& doc, std::size_t animation, bool index_tables);
+
+  std::vector<Target> targets_;               // per channel, in the animation's order
+  std::vector<int> nodes_, cameras_;          // slot -> node / camera index, ascending
+  std::vector<int> node_slots_, camera_slots_;  // node / camera index -> slot or -1
+  std::vector<Transform> rest_transforms_;    // per node slot
+  std::vector<double> rest_weights_;          // every node slot's weights, slot after slot
+  std::vector<std::size_t> weight_offsets_ = std::vector<std::size_t>(1, 0);  // node slots + 1
+  std::vector<GltfCamera> rest_cameras_;      // per camera slot
+  double duration_ = 0.0;
+};
+
 }  // namespace pathrail
