@@ -133,22 +133,24 @@ TEST_SUITE("gltf player frame") {
     REQUIRE(ps.ok());
     REQUIRE(pl.ok());
     GltfPlayerFrame fs = ps->make_frame(), fl = pl->make_frame();
-    const int calls = 20000;
-    const auto time_of = [](int i) { return 0.00049 * i; };
-    // Interleaved rounds, the best of each: both see the same machine load.
-    double player_small = 1e300, player_large = 1e300;
-    for (int round = 0; round < 7; ++round) {
+    // Many short interleaved rounds (about a millisecond each, the same times for all), the best of
+    // each: on a busy machine a long round is always preempted, a short one often is not.
+    const int calls = 2000;
+    const auto time_of = [](int i) { return 0.0049 * i; };
+    double player_small = 1e300, player_large = 1e300, legacy_large = 1e300, now_large = 1e300;
+    for (int round = 0; round < 41; ++round) {
       player_small = std::min(player_small, seconds_per_call([&](int i) { ps->sample(time_of(i), fs); }, calls, 1));
       player_large = std::min(player_large, seconds_per_call([&](int i) { pl->sample(time_of(i), fl); }, calls, 1));
+      legacy_large = std::min(
+          legacy_large, seconds_per_call([&](int i) { (void)legacy::sample_gltf_animation(large, 0, time_of(i)); }, calls, 1));
+      now_large = std::min(now_large, seconds_per_call([&](int i) { (void)sample_gltf_animation(large, 0, time_of(i)); }, calls, 1));
     }
-    const double legacy_large =
-        seconds_per_call([&](int i) { (void)legacy::sample_gltf_animation(large, 0, time_of(i)); }, calls / 10);
-    const double now_large = seconds_per_call([&](int i) { (void)sample_gltf_animation(large, 0, time_of(i)); }, calls / 10);
     MESSAGE("3 animated nodes, per frame: player ", player_small * 1e9, " ns among 50 nodes, ", player_large * 1e9,
             " ns among 50,000 (ratio ", player_large / player_small, "); among 50,000: before the player ", legacy_large * 1e9,
             " ns, sample_gltf_animation now ", now_large * 1e9, " ns (before / player ", legacy_large / player_large, ")");
-    CHECK(player_large < 3.0 * player_small);  // the same work; loose for shared machines
-    CHECK(player_large < legacy_large);
+    // The same work: a loose bound for shared machines. (With 3 animated nodes the implementation
+    // before the player was not slow, about 1.5x the player: too close to assert on a timing.)
+    CHECK(player_large < 3.0 * player_small);
   }
 
   TEST_CASE("gltf player frame: every node animated: the player against the implementation before it") {
@@ -159,12 +161,17 @@ TEST_SUITE("gltf player frame") {
     Result<GltfAnimationPlayer> p = GltfAnimationPlayer::create(doc, 0);
     REQUIRE(p.ok());
     GltfPlayerFrame frame = p->make_frame();
-    const double player = seconds_per_call([&](int i) { p->sample(0.013 * i, frame); }, full ? 20 : 100);
-    const double now = seconds_per_call([&](int i) { (void)sample_gltf_animation(doc, 0, 0.013 * i); }, full ? 5 : 20, 3);
-    const double before = seconds_per_call([&](int i) { (void)legacy::sample_gltf_animation(doc, 0, 0.013 * i); }, full ? 1 : 3, full ? 2 : 3);
+    const int player_calls = full ? 20 : 100;
+    double player = 1e300, now = 1e300, before = 1e300;
+    for (int round = 0; round < (full ? 2 : 3); ++round) {  // interleaved, the best of each
+      player = std::min(player, seconds_per_call([&](int i) { p->sample(0.013 * i, frame); }, player_calls, 1));
+      now = std::min(now, seconds_per_call([&](int i) { (void)sample_gltf_animation(doc, 0, 0.013 * i); }, full ? 5 : 20, 1));
+      before = std::min(before, seconds_per_call([&](int i) { (void)legacy::sample_gltf_animation(doc, 0, 0.013 * i); },
+                                                 full ? 1 : 3, 1));
+    }
     MESSAGE(n, " nodes, all animated (", 3 * n, " channels), per frame: before the player ", before * 1e3, " ms, player ",
             player * 1e3, " ms (ratio ", before / player, "), sample_gltf_animation now ", now * 1e3, " ms");
-    check_frame_is_pose(*p, frame, legacy::sample_gltf_animation(doc, 0, 0.013 * ((full ? 20 : 100) - 1)));
-    CHECK(player * 10.0 < before);
+    check_frame_is_pose(*p, frame, legacy::sample_gltf_animation(doc, 0, 0.013 * (player_calls - 1)));
+    CHECK(player * 10.0 < before);  // 40x to 900x measured: a wide margin
   }
 }
