@@ -5,7 +5,8 @@
 //    first, after the last and at NaN / infinities, gives finite numbers; an exact key time gives
 //    the stored key (STEP and LINEAR, and every non-rotation CUBICSPLINE); rotations stay near
 //    unit length (the loader accepts keys within 0.00769 of it; CUBICSPLINE ones are normalized);
-//  - sample_gltf_animation at those times gives finite poses for every driven node and camera;
+//  - sample_gltf_animation at those times gives finite poses for every driven node and camera,
+//    and a GltfAnimationPlayer of the animation the same numbers, bit for bit, in the same slots;
 //  - every animated node that gltf_node_to_rail converts and build_rail accepts samples to finite
 //    positions and unit quaternions.
 // An odd input size reads Z-up with unit_scale 0.01 (the conversion path), an even one as stored.
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <set>
 #include <string_view>
@@ -97,6 +99,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check_sampler(s, rotation);
     }
     const double times[] = {0.0, anim.duration, anim.duration / 3.0, -1.0, std::numeric_limits<double>::quiet_NaN()};
+    pathrail::Result<pathrail::GltfAnimationPlayer> player = pathrail::GltfAnimationPlayer::create(doc, a);
+    FUZZ_CHECK(player.ok());
+    pathrail::GltfPlayerFrame frame = player->make_frame();
     for (double t : times) {
       const pathrail::GltfAnimationPose pose = pathrail::sample_gltf_animation(doc, a, t);
       for (const pathrail::GltfNodePose& p : pose.nodes) {
@@ -105,6 +110,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       for (const pathrail::GltfCameraPose& c : pose.cameras)
         FUZZ_CHECK(std::isfinite(c.values.yfov) && std::isfinite(c.values.znear) && std::isfinite(c.values.zfar));
+      // The player gives the same numbers, bit for bit, in the same slots.
+      player->sample(t, frame);
+      FUZZ_CHECK(player->node_count() == pose.nodes.size() && player->camera_count() == pose.cameras.size());
+      for (std::size_t s = 0; s < pose.nodes.size(); ++s) {
+        const pathrail::Transform& x = frame.transforms[s];
+        const pathrail::Transform& y = pose.nodes[s].transform;
+        FUZZ_CHECK(player->node(s) == pose.nodes[s].node && player->node_slot(pose.nodes[s].node) == static_cast<int>(s));
+        FUZZ_CHECK(std::memcmp(&x.position, &y.position, sizeof x.position) == 0 &&
+                   std::memcmp(&x.rotation, &y.rotation, sizeof x.rotation) == 0 &&
+                   std::memcmp(&x.scale, &y.scale, sizeof x.scale) == 0);
+        FUZZ_CHECK(player->weight_count(s) == pose.nodes[s].weights.size());
+        if (!pose.nodes[s].weights.empty())
+          FUZZ_CHECK(std::memcmp(frame.weights.data() + player->weight_offset(s), pose.nodes[s].weights.data(),
+                                 pose.nodes[s].weights.size() * sizeof(double)) == 0);
+      }
+      for (std::size_t c = 0; c < pose.cameras.size(); ++c)
+        FUZZ_CHECK(player->camera(c) == pose.cameras[c].camera &&
+                   std::memcmp(&frame.cameras[c].yfov, &pose.cameras[c].values.yfov, sizeof(double)) == 0 &&
+                   std::memcmp(&frame.cameras[c].znear, &pose.cameras[c].values.znear, sizeof(double)) == 0 &&
+                   std::memcmp(&frame.cameras[c].zfar, &pose.cameras[c].values.zfar, sizeof(double)) == 0);
     }
     // Animated nodes as rails.
     for (int node : nodes) {
