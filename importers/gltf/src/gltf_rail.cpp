@@ -11,15 +11,6 @@ namespace pathrail {
 
 namespace {
 
-KeyInterpolation key_interpolation(GltfInterpolation i) {
-  switch (i) {
-    case GltfInterpolation::kStep: return KeyInterpolation::kStep;
-    case GltfInterpolation::kLinear: return KeyInterpolation::kLinear;
-    case GltfInterpolation::kCubicSpline: return KeyInterpolation::kCubicSpline;
-  }
-  return KeyInterpolation::kLinear;
-}
-
 // The sampler's keys as they are: same times, same values (tangents included), same interpolation.
 TimeChannel channel_of(const GltfSampler& s) {
   TimeChannel c;

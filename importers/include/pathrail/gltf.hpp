@@ -210,9 +210,14 @@ Result<GltfDocument> read_gltf_file(const std::string& filename, const GltfReadO
 /// clamped outside [first, last] key; an exact key time gives the key's value as stored; STEP holds
 /// the key; LINEAR interpolates (Appendix C.3), or for `rotation` uses the spec's slerp with the
 /// short-arc sign (C.4, plain lerp when the keys are within 1e-12 rad); CUBICSPLINE evaluates the
-/// Hermite form with tangents times t_d (C.5), normalized when `rotation`. NaN time gives key 0.
+/// Hermite form with tangents times t_d (C.5), normalized when `rotation` (where a cubic rotation
+/// passes through zero, keys q and -q, it has no direction: the nearer key's value, normalized).
+/// NaN time gives key 0.
 /// Allocation-free; `out` must have room for sampler.components doubles.
 void sample_gltf_sampler(const GltfSampler& sampler, bool rotation, double time, double* out) noexcept;
+
+/// The rail channels' name of a glTF interpolation (the same three: time_channels.hpp).
+KeyInterpolation key_interpolation(GltfInterpolation interpolation) noexcept;
 
 /// The state of one animated node at one time.
 struct GltfNodePose {
