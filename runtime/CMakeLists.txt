@@ -2,9 +2,10 @@
 # way (docs/architecture.md): core <- path <- motion <- rail. Authoring and analysis code is in
 # pathrail::tools (tools/), never here.
 add_library(pathrail_runtime
-  # core: status, assert, transform, worker pool
+  # core: status, assert, transform, worker pool, printable text
   src/core/assert.cpp
   src/core/status.cpp
+  src/core/printable.cpp
   src/core/transform.cpp
   src/core/worker_pool.cpp
   # path: kinds, raw path, builder, baked path, arc length, Bézier

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "pathrail/core/printable.hpp"
+
 namespace pathrail {
 
 const char* error_code_name(ErrorCode code) noexcept {
@@ -25,6 +27,14 @@ const char* error_code_name(ErrorCode code) noexcept {
   }
   return "unknown";
 }
+
+namespace {
+// Most messages need no escaping: keep their buffer.
+std::string printable(std::string text) { return is_printable_text(text) ? std::move(text) : printable_text(text); }
+}  // namespace
+
+Status::Status(ErrorCode code, std::string location, std::string message)
+    : code_(code), location_(printable(std::move(location))), message_(printable(std::move(message))) {}
 
 std::string Status::to_string() const {
   if (ok()) return "ok";

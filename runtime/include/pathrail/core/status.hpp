@@ -46,8 +46,10 @@ class [[nodiscard]] Status {
   /// A successful status.
   Status() = default;
   /// A failure: `code` must not be kOk. `location` names where (JSON pointer, key index...).
-  Status(ErrorCode code, std::string location, std::string message)
-      : code_(code), location_(std::move(location)), message_(std::move(message)) {}
+  /// Control characters and bytes that are not UTF-8 in either (a name taken from a file, a
+  /// newline in a library's message) are escaped as printable_text (core/printable.hpp) does, so
+  /// to_string() is always one printable line.
+  Status(ErrorCode code, std::string location, std::string message);
 
   bool ok() const noexcept { return code_ == ErrorCode::kOk; }
   explicit operator bool() const noexcept { return ok(); }
