@@ -217,8 +217,8 @@ TEST_SUITE("GltfCatalogue") {
   TEST_CASE("glb: the template is valid as a GLB, and every header and chunk field is checked") {
     expect_ok(glb_template().bytes());
     Glb g = glb_template();
-    g.magic = "glTX";  // not GLB, so read as JSON text, which it is not
-    expect_failure(read_gltf_memory(g.bytes(), ""), ErrorCode::kParseError, "", "not well-formed");
+    g.magic = "glTX";  // not GLB, so read as JSON text, which it is not: its header has NUL bytes
+    expect_failure(read_gltf_memory(g.bytes(), ""), ErrorCode::kParseError, "", "syntax error at byte 6: a NUL byte (offset 5)");
     g = glb_template();
     g.version = 1;
     expect_failure(read_gltf_memory(g.bytes(), ""), ErrorCode::kUnsupported, "glb", "version 1, expected 2");
@@ -239,6 +239,41 @@ TEST_SUITE("GltfCatalogue") {
     expect_failure(read_gltf_memory(g.bytes(), ""), ErrorCode::kParseError, "glb", "BIN chunk's length runs past");
     expect_failure(read_gltf_memory(std::string("glTF\x02\x00\x00\x00", 8), ""), ErrorCode::kParseError, "glb",
                    "shorter than a GLB header");
+  }
+
+  TEST_CASE("a NUL byte in the .gltf text or the GLB JSON chunk is kParseError at its byte offset") {
+    // .gltf text: after the document (nlohmann would stop there and accept it) and inside it.
+    std::string text = gltf_bad::base().dump();
+    const std::size_t end = text.size();
+    expect_ok(text);
+    const Seen after = expect_failure(read_gltf_memory(text + std::string(1, '\0') + "junk", ""), ErrorCode::kParseError, "");
+    CHECK(after.message().find("byte " + std::to_string(end + 1) + ": a NUL byte (offset " + std::to_string(end) + ")") !=
+          std::string::npos);
+    const std::size_t inside = text.find("\"asset\"");
+    text[inside + 1] = '\0';
+    const Seen in = expect_failure(read_gltf_memory(text, ""), ErrorCode::kParseError, "");
+    CHECK(in.message().find("(offset " + std::to_string(inside + 1) + ")") != std::string::npos);
+
+    // GLB: offsets in the file (the chunk starts at byte 20). Trailing zeros as the last 1 to 3
+    // bytes of the chunk are padding; anything else is an error.
+    Glb g = glb_template();
+    expect_ok(g.bytes());
+    Glb padded = g;
+    padded.pad_json = false;
+    while (padded.json_text.size() % 4 != 3) padded.json_text.push_back(' ');
+    padded.json_text.push_back('\0');
+    expect_ok(padded.bytes());
+    Glb bad = g;
+    const std::size_t at = bad.json_text.find("\"asset\"") + 1;
+    bad.json_text[at] = '\0';
+    const Seen glb = expect_failure(read_gltf_memory(bad.bytes(), ""), ErrorCode::kParseError, "glb");
+    CHECK(glb.message().find("JSON chunk: syntax error at byte " + std::to_string(20 + at + 1) + ": a NUL byte (offset " +
+                             std::to_string(20 + at) + ")") != std::string::npos);
+    Glb tail = g;
+    tail.pad_json = false;
+    while (tail.json_text.size() % 4 != 0) tail.json_text.push_back(' ');
+    tail.json_text += std::string(4, '\0');  // four zeros: more than padding
+    expect_failure(read_gltf_memory(tail.bytes(), ""), ErrorCode::kParseError, "glb", "a NUL byte");
   }
 
   TEST_CASE("glb: chunks must start and end on 4-byte boundaries") {

@@ -127,7 +127,19 @@ class PrePass {
 
 }  // namespace
 
+Status nul_byte_error(std::string_view text, std::size_t offset_base) {
+  const std::size_t at = text.find('\0');
+  if (at == std::string_view::npos) return Status();
+  const std::size_t offset = offset_base + at;
+  return Status(ErrorCode::kParseError, "",
+                "syntax error at byte " + std::to_string(offset + 1) + ": a NUL byte (offset " + std::to_string(offset) +
+                    "), which JSON text may not hold (inside a string, write \\u0000)");
+}
+
 Status sax_prepass(std::string_view text, const SaxLimits& limits, const SaxDialect& dialect) {
+  // nlohmann's lexer takes a NUL byte for the end of the input: the rest of the text would be
+  // ignored without a word (and a NUL inside a value reads as "unexpected end of input").
+  if (Status s = nul_byte_error(text, 0); !s) return s;
   PrePass pre(limits, dialect);
   const bool well_formed =
       Json::sax_parse(text.begin(), text.end(), &pre, nlohmann::detail::input_format_t::json, /*strict=*/true);

@@ -1,6 +1,8 @@
 // The GLB container (gltf_glb.hpp).
 #include "gltf_glb.hpp"
 
+#include "pathrail/importers/sax_prepass.hpp"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -37,10 +39,15 @@ Status split_glb(std::string_view bytes, std::string_view* json_text, std::strin
   if (read_u32(bytes.data() + 16) != kChunkJson) return glb_error(ErrorCode::kParseError, "the first chunk is not JSON");
   if (json_len == 0 || 20 + json_len > bytes.size())
     return glb_error(ErrorCode::kParseError, "the JSON chunk's length runs past the end of the file");
-  // Spec 4.4.3: every chunk starts and ends on a 4-byte boundary (padded with spaces or zeros).
+  // Spec 4.4.3: every chunk starts and ends on a 4-byte boundary (the JSON chunk padded with
+  // spaces; some writers pad it with zeros, which are taken as padding only as the last 1 to 3 bytes).
   if (json_len % 4 != 0)
     return glb_error(ErrorCode::kParseError, "the JSON chunk's length " + std::to_string(json_len) + " is not a multiple of 4");
-  *json_text = bytes.substr(20, static_cast<std::size_t>(json_len));
+  std::string_view text = bytes.substr(20, static_cast<std::size_t>(json_len));
+  for (int pad = 0; pad < 3 && !text.empty() && text.back() == '\0'; ++pad) text.remove_suffix(1);
+  // Any other NUL byte would end nlohmann's reading of the text there: an error at its file offset.
+  if (Status s = importers::nul_byte_error(text, 20); !s) return glb_error(ErrorCode::kParseError, "JSON chunk: " + s.message());
+  *json_text = text;
   *has_bin = false;
   std::uint64_t pos = 20 + json_len;
   if (pos + 8 <= bytes.size()) {

@@ -37,7 +37,13 @@ struct SaxLimits {
   std::size_t max_string_bytes = std::numeric_limits<std::size_t>::max();
 };
 
-/// Runs the pre-pass over `text`: the first problem found, or ok. Allocation failures (std::bad_alloc)
+/// kParseError (empty location) at the first NUL byte of `text`, or ok: "syntax error at byte N: a
+/// NUL byte (offset N-1), ..." where N counts from 1 as nlohmann's syntax errors do and the offset
+/// from 0; `offset_base` is added to both (a GLB's JSON chunk: where the chunk starts in the file).
+Status nul_byte_error(std::string_view text, std::size_t offset_base);
+
+/// Runs the pre-pass over `text`: the first problem found, or ok. A NUL byte anywhere is the first
+/// check (nul_byte_error), whatever the dialect, since nlohmann would end the text there. Allocation failures (std::bad_alloc)
 /// propagate to the importer's own exception boundary.
 Status sax_prepass(std::string_view text, const SaxLimits& limits, const SaxDialect& dialect);
 
