@@ -17,6 +17,7 @@ set(_importers_internal_include ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 # include pathrail/import.hpp). Position-independent so it also links into shared importers.
 add_library(pathrail_import STATIC
   common/src/posix_file.cpp
+  common/src/read_file_text.cpp
   common/src/sax_prepass.cpp
   common/src/import_report.cpp
 )

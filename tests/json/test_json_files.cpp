@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -188,6 +189,97 @@ TEST_SUITE("JsonFiles") {
     CHECK(s.message().find(name) != std::string::npos);
     CHECK(slurp(name) == old);
     CHECK(dir.entries() == std::vector<std::string>{"rail.json"});
+  }
+
+  TEST_CASE("json: a NUL byte is a syntax error at its offset, after the document or inside it") {
+    const std::string doc = document(R"({"name": "a", "kind": "linear", "points": [[0,0,0],[1,0,0]]})");
+    REQUIRE(read_rail_json(doc).ok());
+    const Result<RailFile> after = read_rail_json(doc + std::string(1, '\0') + "ignored?");
+    REQUIRE_FALSE(after.ok());
+    CHECK(after.status().code() == ErrorCode::kParseError);
+    CHECK(after.status().to_string().rfind("syntax error at byte " + std::to_string(doc.size() + 1) + ": a NUL byte (offset " +
+                                               std::to_string(doc.size()) + ")",
+                                           0) == 0);
+    std::string inside = doc;
+    const std::size_t at = inside.find("linear");
+    inside[at] = '\0';  // in a string: nlohmann would call it an unexpected end of input
+    const Result<RailFile> in = read_rail_json(inside);
+    REQUIRE_FALSE(in.ok());
+    CHECK(in.status().message().find("(offset " + std::to_string(at) + ")") != std::string::npos);
+    // Escaped as \u0000 inside a string it is text like any other (the name then has a NUL).
+    const Result<RailFile> escaped = read_rail_json(document(R"({"name": "a\u0000b", "kind": "linear", "points": [[0,0,0],[1,0,0]]})"));
+    REQUIRE(escaped.ok());
+    CHECK(escaped.value().paths[0].name == std::string("a\0b", 3));
+  }
+
+  TEST_CASE("json: write_file_atomic writes into a FIFO with a reader, refuses one without, and never replaces it") {
+    TempDir dir;
+    const std::string fifo = dir.file("out.fifo");
+    REQUIRE(::mkfifo(fifo.c_str(), 0644) == 0);
+    const Status none = write_file_atomic(fifo, "x");
+    CHECK(none.code() == ErrorCode::kIoError);
+    CHECK(none.message().find("no process has the FIFO open for reading") != std::string::npos);
+    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+    REQUIRE(reader >= 0);
+    REQUIRE(write_file_atomic(fifo, "through the pipe").ok());
+    char buffer[64] = {};
+    CHECK(::read(reader, buffer, sizeof buffer) == 16);
+    ::close(reader);
+    CHECK(std::string(buffer) == "through the pipe");
+    struct stat st {};
+    REQUIRE(::lstat(fifo.c_str(), &st) == 0);
+    CHECK(S_ISFIFO(st.st_mode));
+    CHECK(dir.entries() == std::vector<std::string>{"out.fifo"});
+  }
+
+  TEST_CASE("json: write_file_atomic writes into a character device and reports its write errors") {
+    REQUIRE(write_file_atomic("/dev/null", "gone").ok());
+    struct stat st {};
+    REQUIRE(::lstat("/dev/null", &st) == 0);
+    CHECK(S_ISCHR(st.st_mode));
+    const Status full = write_file_atomic("/dev/full", "x");
+    CHECK(full.code() == ErrorCode::kIoError);
+    CHECK(full.message() == "cannot write /dev/full: No space left on device");
+  }
+
+  TEST_CASE("json: write_file_atomic takes names up to 255 bytes: the temporary's name is cut to fit") {
+    TempDir dir;
+    for (std::size_t length : {240u, 243u, 250u, 255u}) {
+      const std::string name = std::string(length - 5, 'x') + ".json";
+      INFO(length);
+      REQUIRE(write_file_atomic(dir.file(name), "long").ok());
+      CHECK(slurp(dir.file(name)) == "long");
+      ::unlink(dir.file(name).c_str());
+    }
+    // Cut at a character boundary: 2-byte characters never leave half of one in the temporary.
+    std::string wide;
+    while (wide.size() < 250) wide += "\xc3\xa9";
+    REQUIRE(write_file_atomic(dir.file(wide), "wide").ok());
+    CHECK(dir.entries() == std::vector<std::string>{wide});
+  }
+
+  TEST_CASE("json: remove_pending_temporaries unlinks the temporary of a write in progress (as a signal handler would)") {
+    TempDir dir;
+    const std::string name = dir.file("rail.json");
+    spit(name, "old");
+    CHECK(remove_pending_temporaries() == 0);
+    // SIGXFSZ arrives inside the write, while the temporary exists: the handler removes it.
+    static volatile std::sig_atomic_t removed = -1;
+    removed = -1;
+    rlimit saved {};
+    REQUIRE(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
+    void (*previous)(int) = std::signal(SIGXFSZ, [](int) { removed = remove_pending_temporaries(); });
+    rlimit small = saved;
+    small.rlim_cur = 64;
+    REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    const Status s = write_file_atomic(name, std::string(4096, 'x'));
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, previous);
+    CHECK(s.code() == ErrorCode::kIoError);
+    CHECK(removed == 1);
+    CHECK(slurp(name) == "old");
+    CHECK(dir.entries() == std::vector<std::string>{"rail.json"});
+    CHECK(remove_pending_temporaries() == 0);
   }
 
   TEST_CASE("json: written files read back equal") {

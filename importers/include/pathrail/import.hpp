@@ -19,6 +19,7 @@
 // Warnings follow the same rule: "location: message", the location inside the document.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,12 +40,37 @@ struct ImportReport {
   void warn(const std::string& location, const std::string& message);
 };
 
+/// Reads all of `filename`, which must be a regular file of at most `max_bytes` bytes, with the
+/// importers' hardened reader: the size is checked (fstat) before anything is read and again while
+/// reading, a FIFO does not hang the open, a folder or device is refused. Errors are about the file
+/// as a whole, so they are located at `filename` (kIoError: "cannot open: ...", "cannot read: not a
+/// regular file"; kLimitExceeded: "the file is N bytes, larger than the limit of M"). Never throws.
+Status read_file_text(const std::string& filename, std::size_t max_bytes, std::string* out);
+
 /// Writes bytes to `filename` atomically: a temporary file in the same folder, written whole,
 /// flushed to disk (fsync), given the old target's permissions (0644 for a new file), then renamed
 /// over the target. On any failure the old target is untouched, the temporary is removed, and the
 /// result is kIoError whose message names the file and the system's reason (the location is
 /// empty). Never throws. A symbolic link at `filename` is replaced by the file, not followed.
+///
+/// The temporary is named ".NAME.tmp.XXXXXX" (NAME: the target's file name, cut to its first 243
+/// bytes so that the temporary fits the 255-byte limit of a file name; XXXXXX: random), and is
+/// registered while it exists so that remove_pending_temporaries() can unlink it from a signal
+/// handler.
+///
+/// A FIFO or a character device at `filename` (not through a symbolic link: a link is replaced,
+/// as above) cannot be replaced by a rename without destroying the node (as root, writing to
+/// /dev/null that way would make it a regular file), so it is written into directly, not
+/// atomically: a FIFO only when a process has it open for reading (otherwise kIoError at once,
+/// never a hang), a device such as /dev/null or a terminal as it is. A block device or a socket
+/// is refused (kIoError).
 /// The operating-system calls are in one file (importers/common/src/posix_file.cpp).
 Status write_file_atomic(const std::string& filename, std::string_view bytes);
+
+/// Unlinks the temporary files that write_file_atomic calls are writing at this moment and returns
+/// how many it removed. Async-signal-safe: for a handler of SIGINT or SIGTERM that then ends the
+/// program (the interrupted write never renames). What it cannot cover: SIGKILL, and the moment
+/// between creating a temporary and registering it.
+int remove_pending_temporaries() noexcept;
 
 }  // namespace pathrail

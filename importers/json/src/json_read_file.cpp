@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "json_reader.hpp"
-#include "pathrail/importers/file_read.hpp"
+#include "pathrail/import.hpp"
+#include "pathrail/importers/json_dismantle.hpp"
 #include "pathrail/importers/sax_prepass.hpp"
 #include "pathrail/rail/rail_check.hpp"
 
@@ -147,7 +148,9 @@ Result<RailFile> read_text(std::string_view text, const JsonReadOptions& options
   limits.max_string_bytes = options.max_string_bytes;
   if (Status s = importers::sax_prepass(text, limits, kDialect); !s.ok()) return s;
   // The pre-pass bounded the depth, so the DOM (and its recursive destructor) is safe.
-  const Json root = Json::parse(text.begin(), text.end());
+  Json root = Json::parse(text.begin(), text.end());
+  // Whatever happens next (out of memory included), the DOM goes without allocating.
+  const importers::DismantleOnExit<Json> dismantle{root};
   Reader reader(options);
   RailFile file;
   if (Status s = reader.read_file(root, &file); !s.ok()) return s;
@@ -155,29 +158,6 @@ Result<RailFile> read_text(std::string_view text, const JsonReadOptions& options
     report->warnings.insert(report->warnings.end(), reader.report.warnings.begin(), reader.report.warnings.end());
   }
   return file;
-}
-
-// A file-level error in the rail format's words, located at the file (pathrail/import.hpp).
-Status file_error(const std::string& filename, const importers::FileReadError& e, std::size_t max_bytes) {
-  using Kind = importers::FileReadError::Kind;
-  const auto located = [&](ErrorCode code, std::string message) {
-    return importers::file_status(code, filename, std::move(message));
-  };
-  switch (e.kind) {
-    case Kind::kNone: break;
-    case Kind::kOpen: return located(ErrorCode::kIoError, "cannot open: " + importers::system_reason(e.system_error));
-    case Kind::kStat: return located(ErrorCode::kIoError, "cannot stat: " + importers::system_reason(e.system_error));
-    case Kind::kNotRegular: return located(ErrorCode::kIoError, "cannot read: not a regular file");
-    case Kind::kTooLarge:
-      return located(ErrorCode::kLimitExceeded, "the file is " + std::to_string(e.size) +
-                                                    " bytes, larger than the limit of " + std::to_string(max_bytes));
-    case Kind::kGrew:
-      return located(ErrorCode::kLimitExceeded, "the file grew larger than the limit of " + std::to_string(max_bytes) +
-                                                    " bytes while being read");
-    case Kind::kRead: return located(ErrorCode::kIoError, "cannot read: " + importers::system_reason(e.system_error));
-    case Kind::kOutOfMemory: return located(ErrorCode::kLimitExceeded, "out of memory while reading");
-  }
-  return Status();
 }
 
 }  // namespace
@@ -201,8 +181,7 @@ Result<RailFile> read_rail_json(std::string_view text, const JsonReadOptions& op
 
 Result<RailFile> read_rail_file(const std::string& filename, const JsonReadOptions& options, ImportReport* report) {
   std::string text;
-  const importers::FileReadError e = importers::read_regular_file(filename, options.max_file_bytes, &text);
-  if (e.failed()) return json_reader::file_error(filename, e, options.max_file_bytes);
+  if (Status s = read_file_text(filename, options.max_file_bytes, &text); !s) return s;
   return read_rail_json(text, options, report);
 }
 
