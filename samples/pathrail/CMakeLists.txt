@@ -2,6 +2,9 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(pathrail
   main.cpp
   cli_common.cpp
+  cli_output.cpp
+  cli_signals.cpp
+  cli_activity.cpp
   rail_support.cpp
   cmd_inspect.cpp
   cmd_convert.cpp

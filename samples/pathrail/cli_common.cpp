@@ -3,9 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <iostream>
 #include <system_error>
 
+#include "cli_activity.hpp"
+#include "cli_output.hpp"
+#include "pathrail/core/printable.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "pathrail/rail/rail_check.hpp"
 
@@ -218,28 +220,32 @@ JsonOut& JsonOut::null() {
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
   if (!output || *output == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
+    doing("standard output", "writing the output");
+    write_stdout(text);
     return;
   }
+  doing(*output, "writing the output");
   const Status s = write_file_atomic(*output, text);
   if (!s) input_error(*output + ": " + s.message());
 }
 
 std::string file_error_line(const std::string& filename, const Status& s) {
-  // File-level errors (cannot open, too large) carry the file name as their location already.
-  return s.location() == filename ? s.to_string() : filename + ": " + s.to_string();
+  // File-level errors (cannot open, too large) carry the file name as their location already
+  // (escaped, as every Status location is).
+  return s.location() == printable_text(filename) ? s.to_string() : filename + ": " + s.to_string();
 }
 
 RailFile load_rail_file(const std::string& filename) {
+  doing(filename, "reading the rail file");
   ImportReport report;
   Result<RailFile> file = read_rail_file(filename, JsonReadOptions{}, &report);
-  for (const std::string& w : report.warnings) std::cerr << filename << ": warning: " << w << "\n";
+  for (const std::string& w : report.warnings) print_error_line(filename + ": warning: " + w);
   if (!file) input_error(file_error_line(filename, file.status()));
   return std::move(file).value();
 }
 
 BakedPath bake_file_path(const std::string& filename, const RailFile& file, std::size_t index) {
+  doing(filename, "baking paths");
   Result<BakedPath> built = build_path(file.paths[index]);
   if (!built) {
     const Status& e = built.status();

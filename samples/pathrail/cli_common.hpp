@@ -23,6 +23,8 @@ inline constexpr int kExitUsage = 2;
 struct CliExit {
   int code;
   std::string message;
+  /// Printed after "pathrail VERB: " even for exit 1 (a message that names no file of its own).
+  bool name_verb = false;
 };
 
 [[noreturn]] void usage_error(const std::string& message);
@@ -90,8 +92,9 @@ class JsonOut {
 };
 std::string json_string(const std::string& s);
 
-/// Writes `text` to the -o file atomically (or to stdout when `output` is empty); an I/O failure
-/// is bad input (exit 1) naming the file.
+/// Writes `text` to the -o file atomically (write_file_atomic: into a FIFO or a device as it is),
+/// or to stdout when `output` is empty or "-" (write_stdout); an I/O failure is exit 1 naming the
+/// file (or standard output), a closed pipe a quiet exit (cli_output.hpp).
 void emit(const std::optional<std::string>& output, const std::string& text);
 
 /// An importer's error as one line, "FILE: location: message", or the status alone when its

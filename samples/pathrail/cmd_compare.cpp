@@ -3,14 +3,17 @@
 // 2 on trouble (bad usage, unreadable or malformed input), like diff.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_activity.hpp"
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
+#include "pathrail/core/printable.hpp"
+#include "pathrail/import.hpp"
 
 namespace pathrail::cli {
 
@@ -18,12 +21,18 @@ namespace {
 
 [[noreturn]] void trouble(const std::string& message) { throw CliExit{kExitUsage, message}; }
 
+// Golden-frame tables are read like every other input: regular files only (a FIFO does not hang,
+// /dev/zero is refused), at most this many bytes, fstat'ed first.
+constexpr std::size_t kMaxTableBytes = std::size_t{64} << 20;
+
 Table read_table(const std::string& filename) {
-  std::ifstream in(filename, std::ios::binary);
-  if (!in) trouble(filename + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  doing(filename, "reading the table");
+  std::string text;
+  if (const Status s = read_file_text(filename, kMaxTableBytes, &text); !s) trouble(file_error_line(filename, s));
+  // A NUL byte would silently end a JSON table (nlohmann stops there) and has no place in a CSV one.
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    trouble(filename + ": byte " + std::to_string(nul + 1) + ": a NUL byte (offset " + std::to_string(nul) +
+            "): not a text table");
   Table table;
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
@@ -106,7 +115,7 @@ int run_compare(const Argv& argv) {
     std::string ca, cb;
     for (const auto& c : a.columns) ca += (ca.empty() ? "" : ",") + c;
     for (const auto& c : b.columns) cb += (cb.empty() ? "" : ",") + c;
-    std::printf("columns differ: %s vs %s\n", ca.c_str(), cb.c_str());
+    write_stdout("columns differ: " + printable_text(ca) + " vs " + printable_text(cb) + "\n");
     return kExitBadInput;
   }
   const int qx = column_index(a, "qx");
@@ -117,7 +126,7 @@ int run_compare(const Argv& argv) {
     const auto& ra = a.rows[r];
     const auto& rb = b.rows[r];
     if (ra.size() != a.columns.size() || rb.size() != b.columns.size()) {
-      std::printf("frame %zu: row has the wrong number of values\n", r);
+      write_stdout(strprintf("frame %zu: row has the wrong number of values\n", r));
       return kExitBadInput;
     }
     // A quaternion equals its negation: compare q and -q, keep the closer.
@@ -135,15 +144,16 @@ int run_compare(const Argv& argv) {
       const double vb = quat && flip ? -rb[c] : rb[c];
       if (differs(ra[c], vb, tol)) {
         const double frame = column_index(a, "frame") == 0 ? ra[0] : static_cast<double>(r);
-        std::printf("frame %s, column %s: %s vs %s (difference %s, tolerance %s)\n", format_number(frame).c_str(),
-                    a.columns[c].c_str(), format_number(ra[c]).c_str(), format_number(rb[c]).c_str(),
-                    format_number(std::fabs(ra[c] - vb)).c_str(), format_number(tol).c_str());
+        write_stdout(strprintf("frame %s, column %s: %s vs %s (difference %s, tolerance %s)\n", format_number(frame).c_str(),
+                    printable_text(a.columns[c]).c_str(), format_number(ra[c]).c_str(), format_number(rb[c]).c_str(),
+                    format_number(std::fabs(ra[c] - vb)).c_str(), format_number(tol).c_str()));
         return kExitBadInput;
       }
     }
   }
   if (a.rows.size() != b.rows.size()) {
-    std::printf("frame %zu: %s has %zu frames, %s has %zu\n", rows, fa.c_str(), a.rows.size(), fb.c_str(), b.rows.size());
+    write_stdout(strprintf("frame %zu: %s has %zu frames, %s has %zu\n", rows, printable_text(fa).c_str(), a.rows.size(),
+                           printable_text(fb).c_str(), b.rows.size()));
     return kExitBadInput;
   }
   return kExitOk;

@@ -3,7 +3,9 @@
 #include <string>
 #include <sys/stat.h>
 
+#include "cli_activity.hpp"
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "svg_export.hpp"
 #include "pathrail/rail/rail_builder.hpp"
@@ -59,8 +61,8 @@ int run_demo(const Argv& argv) {
   const std::string bezier_file = out + "/camera_rail.bezier.json";
   emit(bezier_file, text.value());
 
-  std::printf("pathrail demo: %s\n%s", input.c_str(), report.c_str());
-  std::printf("wrote %s (every path as exact cubic Bezier control points)\n", bezier_file.c_str());
+  write_stdout(strprintf("pathrail demo: %s\n%s", input.c_str(), report.c_str()));
+  write_stdout(strprintf("wrote %s (every path as exact cubic Bezier control points)\n", bezier_file.c_str()));
 
   // A picture of the rail: top view (x right, z up), every layer but the tangent handles.
   SvgOptions picture;
@@ -70,25 +72,26 @@ int run_demo(const Argv& argv) {
   picture.title = "pathrail demo: camera_rail.json (top view, x right, z up)";
   const std::string svg_file = out + "/camera_rail.svg";
   emit(svg_file, render_svg(file, input, std::nullopt, picture));
-  std::printf("wrote %s (picture: curves, control points, knots, flattened polyline, curvature, rail frames, speed)\n", svg_file.c_str());
+  write_stdout(strprintf("wrote %s (picture: curves, control points, knots, flattened polyline, curvature, rail frames, speed)\n", svg_file.c_str()));
 
   // The main job: bake every rail and sample it at 60 fps over its whole duration.
+  doing(input, "building rails");
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(input + ": " + set.status().to_string());
   for (std::size_t r = 0; r < set->rails().size(); ++r) {
     const BakedRail& rail = set->rails()[r];
     const std::string csv_file = out + "/" + rail.name() + ".samples.csv";
     emit(csv_file, sample_table(set.value(), r, 60.0, rail.start_time(), -1, std::nullopt, false).to_csv());
-    std::printf("wrote %s (rail '%s' sampled at 60 fps for %s s: frame, time, distance, position, rotation, scale%s)\n",
+    write_stdout(strprintf("wrote %s (rail '%s' sampled at 60 fps for %s s: frame, time, distance, position, rotation, scale%s)\n",
                 csv_file.c_str(), rail.name().c_str(), format_number(rail.duration()).c_str(),
-                rail.has_camera() ? ", yfov" : "");
+                rail.has_camera() ? ", yfov" : ""));
   }
   // The rails as a glTF 2.0 asset (camera nodes, one animation), for any glTF viewer.
   const std::string gltf_file = out + "/camera_rail.glb";
   write_rails_gltf(set.value(), gltf_file);
-  std::printf("wrote %s (every rail as a glTF camera node and animation: CUBICSPLINE translation, LINEAR rotation, "
+  write_stdout(strprintf("wrote %s (every rail as a glTF camera node and animation: CUBICSPLINE translation, LINEAR rotation, "
               "yfov via KHR_animation_pointer)\n",
-              gltf_file.c_str());
+              gltf_file.c_str()));
   return kExitOk;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "drawing_support.hpp"
 #include "pathrail/tools/path_editor.hpp"
@@ -123,8 +124,8 @@ int run_edit(const Argv& argv) {
     }
     if (!st) input_error(where + ": " + s.text + ": " + st.message());
     if (stats)
-      std::fprintf(stderr, "%s: %s: re-baked %zu of %zu segments\n", where.c_str(), s.text.c_str(),
-                   editor.last_rebaked_segments(), editor.path()->segment_count());
+      print_error_line(where + ": " + s.text + ": re-baked " + std::to_string(editor.last_rebaked_segments()) + " of " +
+                       std::to_string(editor.path()->segment_count()) + " segments");
   }
   std::vector<RawPath> paths = file.paths;
   paths[path_index] = editor.raw();

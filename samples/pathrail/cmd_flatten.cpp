@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "drawing_support.hpp"
 #include "pathrail/tools/flatten.hpp"
@@ -51,8 +52,8 @@ int run_flatten(const Argv& argv) {
     if (!line) input_error(filename + ": /paths/" + std::to_string(i) + ": " + line.status().to_string());
     const Polyline& poly = line.value();
     if (!poly.rules_met)
-      std::fprintf(stderr, "%s: warning: /paths/%zu: the depth cap (%d) stopped flattening '%s' before the rule held\n",
-                   filename.c_str(), i, options.max_depth, raw.name.c_str());
+      print_error_line(filename + ": warning: /paths/" + std::to_string(i) + ": the depth cap (" +
+                       std::to_string(options.max_depth) + ") stopped flattening '" + raw.name + "' before the rule held");
     RawPath out;
     out.name = raw.name;
     out.kind = PathKind::kLinear;
@@ -73,8 +74,8 @@ int run_flatten(const Argv& argv) {
       bool increasing = true;
       for (std::size_t k = 1; k < out.times.size(); ++k) increasing = increasing && out.times[k] > out.times[k - 1];
       if (!increasing) {
-        std::fprintf(stderr, "%s: warning: /paths/%zu: vertex times of '%s' do not strictly increase; times dropped\n",
-                     filename.c_str(), i, raw.name.c_str());
+        print_error_line(filename + ": warning: /paths/" + std::to_string(i) + ": vertex times of '" + raw.name +
+                         "' do not strictly increase; times dropped");
         out.times.clear();
       }
     } else {
@@ -89,11 +90,12 @@ int run_flatten(const Argv& argv) {
     }
     if (args.has("--stats")) {
       Result<Polyline> uniform = flatten_path_uniform(path, options.tolerance > 0.0 ? options.tolerance : 1.0);
-      std::fprintf(stderr, "%s: path '%s': %zu Bezier segments -> %zu polyline vertices", filename.c_str(),
-                   raw.name.c_str(), path.segment_count(), out.points.size());
+      std::string stats = filename + ": path '" + raw.name + "': " + std::to_string(path.segment_count()) +
+                         " Bezier segments -> " + std::to_string(out.points.size()) + " polyline vertices";
       if (options.tolerance > 0.0 && uniform)
-        std::fprintf(stderr, " (uniform sampling by the a-priori bound: %zu)", uniform.value().points.size() - (raw.closed ? 1 : 0));
-      std::fprintf(stderr, "\n");
+        stats += " (uniform sampling by the a-priori bound: " +
+                std::to_string(uniform.value().points.size() - (raw.closed ? 1 : 0)) + ")";
+      print_error_line(stats);
     }
     // Every knot of the path is a vertex of the polyline (each segment's polyline ends at its p3,
     // parameter i + 1 exactly): where it went, for the rails' keys and markers placed at knots. The

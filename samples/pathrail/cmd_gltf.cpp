@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cli_activity.hpp"
+#include "cli_output.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace pathrail::cli {
@@ -50,6 +52,7 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
   }
   parse_axes(args, &options.up_axis, &options.unit_scale);
   const RailFile file = load_rail_file(filename);
+  doing(filename, "building rails");
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(filename + ": " + set.status().to_string());
   const std::optional<std::string> out = args.value("-o");
@@ -71,9 +74,10 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
   if (args.has("--rail")) usage_error("--rail is for rail files; a glTF file takes --animation NAME|INDEX");
   GltfReadOptions read_options;
   parse_axes(args, &read_options.up_axis, &read_options.unit_scale);
+  doing(filename, "reading the glTF file");
   Result<GltfDocument> doc = read_gltf_file(filename, read_options);
   if (!doc) input_error(file_error_line(filename, doc.status()));
-  for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
+  for (const std::string& w : doc->warnings) print_error_line(filename + ": warning: " + w);
   if (doc->animations.empty()) input_error(filename + ": animations: the file has no animation");
   int index = 0;
   if (auto a = args.value("--animation")) {

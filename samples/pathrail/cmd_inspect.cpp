@@ -4,8 +4,11 @@
 #include <memory>
 #include <string>
 
+#include "cli_activity.hpp"
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
+#include "pathrail/core/printable.hpp"
 #include "pathrail/rail/rail_builder.hpp"
 #include "pathrail/tools/continuity.hpp"
 #include "pathrail/path/path_builder.hpp"
@@ -57,56 +60,60 @@ struct BuiltPath {
   std::vector<JoinContinuity> joins;
 };
 
-void print_text(const std::string& filename, const RailFile& file, const std::vector<BuiltPath>& built, const RailSet& set) {
-  std::printf("%s: %zu path%s, %zu rail%s\n", filename.c_str(), file.paths.size(), file.paths.size() == 1 ? "" : "s",
+// The report as text, written in one piece; names from the file are escaped (printable_text).
+std::string text_report(const std::string& filename, const RailFile& file, const std::vector<BuiltPath>& built,
+                        const RailSet& set) {
+  std::string out;
+  out += strprintf("%s: %zu path%s, %zu rail%s\n", printable_text(filename).c_str(), file.paths.size(), file.paths.size() == 1 ? "" : "s",
               file.rails.size(), file.rails.size() == 1 ? "" : "s");
   for (const BuiltPath& b : built) {
     const BakedPath& p = *b.path;
-    std::printf("\npath \"%s\": %s, %s, %zu segment%s, length %s\n", p.name().c_str(), describe_kind(*b.raw).c_str(),
+    out += strprintf("\npath \"%s\": %s, %s, %zu segment%s, length %s\n", printable_text(p.name()).c_str(), describe_kind(*b.raw).c_str(),
                 p.closed() ? "closed" : "open", p.segment_count(), p.segment_count() == 1 ? "" : "s",
                 format_number(p.length()).c_str());
-    std::printf("  parameter: %s\n", p.has_times() ? "time (seconds)" : "global (segment i covers [i, i+1])");
+    out += strprintf("  parameter: %s\n", p.has_times() ? "time (seconds)" : "global (segment i covers [i, i+1])");
     const ArcLengthTable& arc = p.arc_length_table();
-    std::printf("  arc length table: %zu sub-intervals, max speed error %s (tolerance %s), %zu bytes\n",
+    out += strprintf("  arc length table: %zu sub-intervals, max speed error %s (tolerance %s), %zu bytes\n",
                 arc.subinterval_count(), format_number(arc.max_speed_error()).c_str(),
                 format_number(ArcLengthOptions{}.tolerance).c_str(), arc.memory_bytes());
     for (std::size_t i = 0; i < p.segment_count(); ++i) {
-      std::printf("  segment %zu: %s [%s, %s], length %s\n", i, p.has_times() ? "time" : "param",
+      out += strprintf("  segment %zu: %s [%s, %s], length %s\n", i, p.has_times() ? "time" : "param",
                   format_number(p.knots()[i]).c_str(), format_number(p.knots()[i + 1]).c_str(),
                   format_number(p.cumulative_lengths()[i + 1] - p.cumulative_lengths()[i]).c_str());
     }
     for (const JoinContinuity& j : b.joins) {
-      std::printf("  join at knot %zu%s: C%d G%d in %s parameter (tangent ratio %s, angle %s rad, curvature jump %s)\n",
+      out += strprintf("  join at knot %zu%s: C%d G%d in %s parameter (tangent ratio %s, angle %s rad, curvature jump %s)\n",
                   j.knot, j.knot == 0 ? " (seam)" : "", j.c, j.g, continuity_parameter_name(j.parameter),
                   format_number(j.tangent_ratio).c_str(), format_number(j.tangent_angle).c_str(),
                   format_number(j.curvature_jump).c_str());
     }
   }
   for (const RawRail& r : file.rails) {
-    std::printf("\nrail \"%s\" on path \"%s\": timing %s, wrap %s, orientation %s", r.name.c_str(), r.path.c_str(),
-                describe_timing(r.timing).c_str(), wrap_mode_name(r.wrap), orientation_mode_name(r.orientation.mode));
-    if (!r.roll.empty()) std::printf(", roll %zu keys", r.roll.size());
-    if (!r.scale.empty()) std::printf(", scale %zu keys", r.scale.size());
-    if (r.has_camera) std::printf(", camera yfov %s", format_number(r.camera.yfov).c_str());
-    std::printf("\n");
+    out += strprintf("\nrail \"%s\" on path \"%s\": timing %s, wrap %s, orientation %s", printable_text(r.name).c_str(),
+                printable_text(r.path).c_str(), printable_text(describe_timing(r.timing)).c_str(), wrap_mode_name(r.wrap), orientation_mode_name(r.orientation.mode));
+    if (!r.roll.empty()) out += strprintf(", roll %zu keys", r.roll.size());
+    if (!r.scale.empty()) out += strprintf(", scale %zu keys", r.scale.size());
+    if (r.has_camera) out += strprintf(", camera yfov %s", format_number(r.camera.yfov).c_str());
+    out += strprintf("\n");
     const BakedRail& baked = set.rails()[static_cast<std::size_t>(&r - file.rails.data())];  // every rail built
-    std::printf("  motion from %s s for %s s (path length %s)\n", format_number(baked.start_time()).c_str(),
+    out += strprintf("  motion from %s s for %s s (path length %s)\n", format_number(baked.start_time()).c_str(),
                 format_number(baked.duration()).c_str(), format_number(baked.path().length()).c_str());
     for (std::size_t i = 0; i < r.markers.size(); ++i) {
       const RailMarker& m = r.markers[i];
       const std::string key = m.key     ? "key " + std::to_string(*m.key) + ", "
                               : m.ratio ? "ratio " + format_number(*m.ratio) + ", "
                                         : std::string();
-      std::printf("  marker %zu \"%s\": %sdistance %s\n", i, m.name.c_str(), key.c_str(),
+      out += strprintf("  marker %zu \"%s\": %sdistance %s\n", i, printable_text(m.name).c_str(), key.c_str(),
                   format_number(marker_distance(baked, m)).c_str());
     }
     const std::vector<std::string> unsampled = unsampled_rail_fields(r);
     if (!unsampled.empty()) {
       std::string list;
       for (const std::string& f : unsampled) list += (list.empty() ? "" : ", ") + f;
-      std::printf("  validated but not sampled yet by this build: %s\n", list.c_str());
+      out += strprintf("  validated but not sampled yet by this build: %s\n", list.c_str());
     }
   }
+  return out;
 }
 
 std::string to_json(const RailFile& file, const std::vector<BuiltPath>& built, const RailSet& set) {
@@ -180,6 +187,7 @@ int run_inspect(const Argv& argv) {
   }
   const std::string& filename = args.positional()[0];
   const RailFile file = load_rail_file(filename);
+  doing(filename, "building rails");
   Result<RailSet> set = build_rail_set(file.paths, file.rails);
   if (!set) input_error(filename + ": " + set.status().to_string());
   // The paths the rails use are baked once, in the set (in file order); the others here.
@@ -197,7 +205,7 @@ int run_inspect(const Argv& argv) {
   if (args.has("--json")) {
     emit(std::nullopt, to_json(file, built, set.value()));
   } else {
-    print_text(filename, file, built, set.value());
+    write_stdout(text_report(filename, file, built, set.value()));
   }
   return kExitOk;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_activity.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "pathrail/rail/rail_builder.hpp"
@@ -58,6 +59,7 @@ int run_sample(const Argv& argv) {
   const RawRail& chosen = select_rail(file, filename, args.value("--rail"));
   // Only the chosen rail and what it follows or looks at are built (and their paths baked).
   const std::size_t chosen_index = static_cast<std::size_t>(&chosen - file.rails.data());
+  doing(filename, "building rails");
   Result<RailSet> set = build_rail_set(file.paths, file.rails, std::vector<std::size_t>{chosen_index});
   if (!set) input_error(filename + ": " + set.status().to_string());
   const int index = set->find(chosen.name);
@@ -70,10 +72,12 @@ int run_sample(const Argv& argv) {
     if (rail.looks_at_rail())
       input_error(filename + ": rail '" + chosen.name + "' looks at another rail, whose position depends on time: "
                   "--at-distance cannot place it");
+    doing(filename, "sampling the rail");
     const Table table = distance_table(rail, distances);
     emit(args.value("-o"), format == "csv" ? table.to_csv() : table.to_json());
     return kExitOk;
   }
+  doing(filename, "sampling the rail");
   const double t0 = start.value_or(rail.start_time());
   if (args.has("--crossings")) {
     // Marker crossings instead of the frames (an extension), over the same frames.

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "commands.hpp"
 #include "drawing_support.hpp"
 #include "pathrail/tools/subdivision_curve.hpp"
@@ -45,8 +46,8 @@ int run_subdivide(const Argv& argv) {
     Result<std::vector<glm::dvec3>> refined = subdivide(raw.points, raw.closed, options);
     if (!refined) input_error(filename + ": /paths/" + std::to_string(i) + "/" + refined.status().to_string());
     if (!raw.times.empty())
-      std::fprintf(stderr, "%s: warning: /paths/%zu/times: '%s' has times; the subdivided polygon has none\n",
-                   filename.c_str(), i, raw.name.c_str());
+      print_error_line(filename + ": warning: /paths/" + std::to_string(i) + "/times: '" + raw.name +
+                       "' has times; the subdivided polygon has none");
     RawPath out;
     out.name = raw.name;
     out.kind = PathKind::kLinear;

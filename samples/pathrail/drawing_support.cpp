@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 #include "pathrail/path/path_builder.hpp"
 #include "pathrail/rail/rail_check.hpp"
 
@@ -129,8 +130,8 @@ RailFile with_surviving_rails(const RailFile& input, std::vector<RawPath> paths,
   for (std::size_t i = 0; i < input.rails.size(); ++i) {
     if (keep[i]) out.rails.push_back(rails[i]);
     else
-      std::fprintf(stderr, "%s: warning: /rails/%zu: rail '%s' dropped: %s\n", filename.c_str(), i,
-                   input.rails[i].name.c_str(), reason[i].c_str());
+      print_error_line(filename + ": warning: /rails/" + std::to_string(i) + ": rail '" + input.rails[i].name +
+                       "' dropped: " + reason[i]);
   }
   return out;
 }

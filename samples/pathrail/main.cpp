@@ -1,10 +1,13 @@
 // pathrail: inspect, convert, evaluate and sample rail files (docs/cli.md).
 #include <cstdio>
 #include <exception>
-#include <iostream>
+#include <new>
 #include <string>
 
+#include "cli_activity.hpp"
 #include "cli_common.hpp"
+#include "cli_output.hpp"
+#include "cli_signals.hpp"
 #include "commands.hpp"
 
 namespace pathrail::cli {
@@ -153,55 +156,100 @@ const std::vector<Verb>& verbs() {
   return table;
 }
 
+namespace {
+
+// How every verb writes its output (docs/cli.md), appended to the usage of the verbs with -o.
+constexpr const char* kOutputNote =
+    "output:\n"
+    "  -o OUT is written whole or not at all: a temporary .OUT.tmp.XXXXXX next to it (OUT's name cut\n"
+    "  to 243 bytes in it), renamed over OUT; a symbolic link at OUT is replaced by the file, not\n"
+    "  followed. A FIFO or a character device at OUT (/dev/null, a terminal) is written into\n"
+    "  instead, not atomically (a FIFO only while a process reads it); a block device is refused.\n"
+    "  A write error (full disk, -o /dev/full) is exit 1; on standard output too, where a reader\n"
+    "  that goes away (| head) ends the command quietly with exit 141.\n";
+
+}  // namespace
+
 int print_usage(const char* verb_name, bool to_stderr) {
   for (const Verb& v : verbs())
     if (std::string(v.name) == verb_name) {
-      std::fputs(v.usage, to_stderr ? stderr : stdout);
+      std::string text = v.usage;
+      if (text.find("-o ") != std::string::npos) text += kOutputNote;
+      if (to_stderr) write_stderr(text);
+      else write_stdout(text);
       return to_stderr ? kExitUsage : kExitOk;
     }
   return kExitUsage;
 }
 
 namespace {
-void print_overview(std::FILE* out) {
-  std::fputs("usage: pathrail VERB [options]   (pathrail VERB --help for details)\n\nverbs:\n", out);
-  for (const Verb& v : verbs()) std::fprintf(out, "  %-10s %s\n", v.name, v.summary);
-  std::fputs("\nexit codes: 0 success, 1 bad input, 2 bad usage\n", out);
+
+std::string overview() {
+  std::string text = "usage: pathrail VERB [options]   (pathrail VERB --help for details)\n\nverbs:\n";
+  for (const Verb& v : verbs()) text += strprintf("  %-10s %s\n", v.name, v.summary);
+  return text + "\nexit codes: 0 success, 1 bad input or output that cannot be written, 2 bad usage\n" + kOutputNote;
 }
+
+std::string prefix(const std::string& verb) { return verb.empty() ? "pathrail: " : "pathrail " + verb + ": "; }
+
+// A CliExit's message, one escaped line: bad input as it is ("FILE: location: message", which
+// names the file), anything else after the verb (docs/cli.md).
+void report(const std::string& verb, const CliExit& e) {
+  if (e.message.empty()) return;
+  if (e.code == kExitBadInput && !e.name_verb) print_error_line(e.message);
+  else print_error_line(prefix(verb) + e.message);
+  if (e.code == kExitUsage) print_error_line("see 'pathrail " + verb + " --help'");
+}
+
+// Runs `body` (a verb, or the overview) with every way out turned into an exit status: the
+// output checked as it is written and once more when closed, running out of memory reported with
+// the file and the step (cli_activity.hpp), never an exception or a terminate.
+template <typename Body>
+int guarded(const std::string& verb, Body body) {
+  try {
+    const int code = body();
+    finish_stdout();
+    return code;
+  } catch (const CliExit& e) {
+    report(verb, e);
+    return e.code;
+  } catch (const std::bad_alloc&) {
+    print_error_line(out_of_memory_message(verb));
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    print_error_line(prefix(verb) + e.what());
+    return kExitBadInput;
+  }
+}
+
 }  // namespace
 
 }  // namespace pathrail::cli
 
 int main(int argc, char** argv) {
   using namespace pathrail::cli;
+  install_signal_handlers();
   if (argc < 2) {
-    print_overview(stderr);
+    write_stderr(overview());
     return kExitUsage;
   }
   const std::string verb = argv[1];
   if (verb == "--help" || verb == "-h" || verb == "help") {
-    print_overview(stdout);
-    return kExitOk;
+    return guarded("", [] {
+      write_stdout(overview());
+      return kExitOk;
+    });
   }
   const Argv args(argv + 2, argv + argc);
   for (const Verb& v : verbs()) {
     if (verb != v.name) continue;
-    try {
+    return guarded(verb, [&] {
       for (const std::string& a : args)
         if (a == "--help" || a == "-h") return print_usage(v.name, false);
       return v.run(args);
-    } catch (const CliExit& e) {
-      // Bad input is one line, "FILE: location: message" (docs/cli.md); usage errors name the verb.
-      if (e.code == kExitBadInput && !e.message.empty()) std::cerr << e.message << "\n";
-      if (e.code != kExitBadInput && !e.message.empty()) std::cerr << "pathrail " << verb << ": " << e.message << "\n";
-      if (e.code == kExitUsage) std::cerr << "see 'pathrail " << verb << " --help'\n";
-      return e.code;
-    } catch (const std::exception& e) {
-      std::cerr << "pathrail " << verb << ": " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    });
   }
-  std::cerr << "pathrail: unknown verb '" << verb << "'\n";
-  print_overview(stderr);
+  print_error_line("pathrail: unknown verb '" + verb + "'");
+  write_stderr(overview());
   return kExitUsage;
 }

@@ -1,5 +1,7 @@
 #include "svg_export.hpp"
 
+#include "cli_activity.hpp"
+
 #include <optional>
 
 #include "pathrail/rail/rail_builder.hpp"
@@ -59,6 +61,7 @@ std::string render_svg(const RailFile& file, const std::string& filename, const 
   std::optional<RailSet> set;
   std::vector<SvgRail> rails;
   if ((options.layers.frames || options.layers.speed) && !file.rails.empty()) {
+    doing(filename, "building rails");
     Result<RailSet> built = build_rail_set(file.paths, file.rails);
     if (!built) input_error(filename + ": " + built.status().to_string());
     set.emplace(std::move(built).value());
