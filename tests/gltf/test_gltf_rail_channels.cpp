@@ -164,9 +164,9 @@ GltfDocument animated_cameras() {
     anim.samplers.push_back(s);
     return anim.samplers.size() - 1;
   };
-  auto channel = [&](std::size_t sampler, GltfTargetPath path, int node, int camera, GltfCameraProperty p) {
+  auto channel = [&](std::size_t sampler_index, GltfTargetPath path, int node, int camera, GltfCameraProperty p) {
     GltfChannel ch;
-    ch.sampler = sampler;
+    ch.sampler = sampler_index;
     ch.path = path;
     ch.node = node;
     ch.camera = camera;

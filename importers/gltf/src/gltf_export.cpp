@@ -144,8 +144,8 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// The key times of the sampled channels: every 1/fps from the start, then the end; for `keys`
-// timing the knot times too (so keyed orientations hit their keys).
+// Every 1/fps s from the start, then the end; for `keys` timing the knot times too (so keyed
+// orientations hit their keys). Times closer than 1e-9 T merge.
 std::vector<double> frame_times(const BakedRail& rail, double fps) {
   const double start = rail.start_time(), T = rail.duration();
   std::vector<double> times;
@@ -158,15 +158,83 @@ std::vector<double> frame_times(const BakedRail& rail, double fps) {
   times.push_back(start + T);
   if (rail.timing_mode() == TimingMode::kKeys) {
     const std::vector<double>& knots = rail.path().knots();
-    for (double k : knots) times.push_back(start + (k - knots.front()));
-    std::sort(times.begin(), times.end());
-    std::vector<double> merged;
-    for (double t : times)
-      if (merged.empty() || t - merged.back() > eps) merged.push_back(t);
-      else if (t == start + T) merged.back() = t;
-    times = std::move(merged);
+    const bool channels = rail.channels().any();
+    for (double k : knots) times.push_back(channels ? rail.channel_origin() + k : start + (k - knots.front()));
   }
-  return times;
+  std::sort(times.begin(), times.end());
+  std::vector<double> merged;
+  for (double t : times) {
+    if (t < start || t > start + T) continue;
+    if (merged.empty() || t - merged.back() > eps) merged.push_back(t);
+    else if (t == start + T) merged.back() = t;
+  }
+  return merged;
+}
+
+// Where the rail's channels can bend sharply: the path's interior knots (C1 paths: the curvature,
+// so the frame's turn, jumps there) and the roll, scale and yfov keys (their curves are C1).
+std::vector<double> event_distances(const BakedRail& rail) {
+  const std::vector<double>& knots = rail.path().cumulative_lengths();
+  std::vector<double> out = rail.key_distances();
+  if (knots.size() > 2) out.insert(out.end(), knots.begin() + 1, knots.end() - 1);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// The times between consecutive `times` at which the rail passes an event distance (bisection on
+// its distance, which moves one way within a frame), added to them; the events themselves are
+// returned in *events (a key there gets one-sided tangents).
+std::vector<double> with_event_times(const BakedRail& rail, std::vector<double> times, std::vector<double>* events) {
+  const std::vector<double> distances = event_distances(rail);
+  if (distances.empty() || times.size() < 2) return times;
+  auto distance_at = [&](double t) { return rail.sample(t).distance; };
+  std::vector<double> found;
+  double d0 = distance_at(times[0]);
+  for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+    const double d1 = distance_at(times[k + 1]);
+    const double lo = std::min(d0, d1), hi = std::max(d0, d1);
+    // A wrap (a loop's seam) makes the distance jump back: no event is crossed in between then.
+    const bool wrapped = rail.wrap() == WrapMode::kLoop && d1 < d0;
+    if (!wrapped) {
+      auto first = std::upper_bound(distances.begin(), distances.end(), lo);
+      for (auto e = first; e != distances.end() && *e < hi; ++e) {
+        double a = times[k], b = times[k + 1];
+        const bool up = d1 > d0;
+        for (int it = 0; it < 64 && b - a > 0.0; ++it) {
+          const double m = 0.5 * (a + b);
+          if (m <= a || m >= b) break;
+          ((distance_at(m) < *e) == up ? a : b) = m;
+        }
+        found.push_back(0.5 * (a + b));
+      }
+    }
+    d0 = d1;
+  }
+  // Merged with the frame times: an event within 1e-9 T of a frame time (a knot time under `keys`
+  // timing) takes its place, so that its key gets one-sided tangents; the ends stay as they are.
+  std::sort(found.begin(), found.end());
+  const double eps = 1e-9 * std::max(1.0, rail.duration());
+  std::vector<double> merged;
+  std::size_t e = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    while (e < found.size() && found[e] < times[k] - eps) {
+      if (merged.empty() || found[e] - merged.back() > eps) {
+        merged.push_back(found[e]);
+        events->push_back(found[e]);
+      }
+      ++e;
+    }
+    const bool end = k == 0 || k + 1 == times.size();
+    if (e < found.size() && std::fabs(found[e] - times[k]) <= eps && !end) {
+      merged.push_back(found[e]);
+      events->push_back(found[e]);
+      ++e;
+    } else if (merged.empty() || times[k] - merged.back() > eps) {
+      merged.push_back(times[k]);
+    }
+  }
+  return merged;
 }
 
 // A rail to export: alone (set null), or rails()[index] of a set, which gives a look-at rail its
@@ -195,13 +263,21 @@ class RailExport {
   /// cusp the orientation turns so fast that half a float ulp of time moved it by 0.01 rad: found
   /// by fuzz_export_roundtrip); kept inside the motion. The very end of a looping rail is taken
   /// just before it wraps round (its motion's last value, as on a clamped rail).
-  RailSample sample(double t) const {
+  RailSample sample(double t) const { return sample_exact(key_time(t)); }
+
+  /// The time a key at t is sampled at: t rounded to float32, kept inside the motion (the very end
+  /// of a looping rail just before it wraps).
+  double key_time(double t) const {
     double at = std::fabs(t) <= FLT_MAX ? static_cast<double>(static_cast<float>(t)) : t;
     at = std::min(std::max(at, start_), end_);
     if (!clamp_ && at >= end_ && rail.duration() > 0.0) at = std::nextafter(end_, -INFINITY);
-    // Sampled translation keys are cubic splines whose tangents are the rail's velocity.
-    return source_.set ? source_.set->sample(source_.index, at, nullptr, SampleFields::kVelocity)
-                       : rail.sample(at, SampleFields::kVelocity);
+    return at;
+  }
+
+  /// The rail at exactly `at`, with its velocities (the keys' tangents).
+  RailSample sample_exact(double at) const {
+    return source_.set ? source_.set->sample(source_.index, at, nullptr, SampleFields::kVelocities)
+                       : rail.sample(at, SampleFields::kVelocities);
   }
 
   /// Rail frame -> glTF frame (app_to_gltf): positions and the differences of positions (tangents,
@@ -260,21 +336,150 @@ Status keyed_translation(const RailExport& rx, TranslationKeys* keys) {
   return Status();
 }
 
-// Other timings: keys every 1/fps s over the motion (plus its end) with the rail's exact position
-// and velocity.
-Status sampled_translation(const RailExport& rx, TranslationKeys* keys) {
-  keys->times = frame_times(rx.rail, rx.options.fps);
-  for (double t : keys->times) {
-    const RailSample s = rx.sample(t);
-    for (const glm::dvec3& v : {s.velocity, s.transform.position, s.velocity})
+// One key of the sampled channels: the rail at the key time and its time derivatives on either
+// side (the same inside a smooth stretch; one-sided where the rail passes a knot or a key, where
+// the derivatives jump), for CUBICSPLINE keys whose tangents are the rail's own.
+struct KeySample {
+  double time = 0.0;  // the rail time the key is written at (float32-exact)
+  RailSample at;
+  glm::dvec3 velocity_in{0.0}, velocity_out{0.0};
+  glm::dvec3 spin_in{0.0}, spin_out{0.0};    // angular velocity (world axis times rad/s)
+  glm::dvec3 scale_in{0.0}, scale_out{0.0};  // d scale / dt
+  double yfov_in = 0.0, yfov_out = 0.0;      // d yfov / dt
+};
+
+// d value / dt from one side (side = -1: before t, +1: after), second order, over steps of h.
+template <typename F>
+auto one_sided(const F& value, double t, double side, double h) {
+  const auto v0 = value(t), v1 = value(t + side * h), v2 = value(t + 2.0 * side * h);
+  return (-3.0 * v0 + 4.0 * v1 - v2) * (side / (2.0 * h));
+}
+
+// The rail's key at `time`; at an `event` (where it passes a knot or a key) the derivatives on each
+// side, taken just off it (a double-precision time found by bisection; the key is written at its
+// float32 rounding). Scale and yfov rates by one-sided differences within the neighbouring gaps.
+KeySample sample_key(const RailExport& rx, double time, bool event, double gap_before, double gap_after) {
+  KeySample key;
+  key.time = rx.key_time(time);
+  key.at = rx.sample_exact(key.time);
+  const double off = 1e-9 * std::max(1.0, std::fabs(time));
+  const RailSample before = event ? rx.sample_exact(time - off) : key.at;
+  const RailSample after = event ? rx.sample_exact(time + off) : key.at;
+  key.velocity_in = before.velocity, key.velocity_out = after.velocity;
+  key.spin_in = before.angular_velocity, key.spin_out = after.angular_velocity;
+  auto scale_at = [&](double t) { return rx.sample_exact(t).transform.scale; };
+  auto yfov_at = [&](double t) { return rx.sample_exact(t).yfov; };
+  const double t = event ? time : key.time;
+  if (gap_before > 0.0) {
+    key.scale_in = one_sided(scale_at, t, -1.0, 1e-3 * gap_before);
+    if (rx.rail.has_camera()) key.yfov_in = one_sided(yfov_at, t, -1.0, 1e-3 * gap_before);
+  }
+  if (gap_after > 0.0) {
+    key.scale_out = one_sided(scale_at, t, 1.0, 1e-3 * gap_after);
+    if (rx.rail.has_camera()) key.yfov_out = one_sided(yfov_at, t, 1.0, 1e-3 * gap_after);
+  }
+  if (gap_before == 0.0) key.scale_in = key.scale_out, key.yfov_in = key.yfov_out;
+  if (gap_after == 0.0) key.scale_out = key.scale_in, key.yfov_out = key.yfov_in;
+  return key;
+}
+
+// The rail's keys at `times` (merged, ascending); `events` are the times among them where it
+// passes a knot or a key.
+std::vector<KeySample> sample_keys(const RailExport& rx, const std::vector<double>& times, const std::vector<double>& events) {
+  std::vector<KeySample> keys;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double gap_before = k > 0 ? times[k] - times[k - 1] : 0.0;
+    const double gap_after = k + 1 < times.size() ? times[k + 1] - times[k] : 0.0;
+    const bool event = std::binary_search(events.begin(), events.end(), times[k]);
+    keys.push_back(sample_key(rx, times[k], event, gap_before, gap_after));
+  }
+  return keys;
+}
+
+// The cubic Hermite of glTF's CUBICSPLINE between values a, b with out-tangent ta of a and
+// in-tangent tb of b (per second) over td seconds, at fraction u.
+template <typename T>
+T hermite(const T& a, const T& ta, const T& b, const T& tb, double td, double u) {
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * a + td * (u3 - 2 * u2 + u) * ta + (-2 * u3 + 3 * u2) * b + td * (u3 - u2) * tb;
+}
+
+// The largest error at the middle of the keys' interval [a, b] of what a player draws from them,
+// against the rail there: position (relative to `size`), rotation (radians), yfov (radians),
+// each divided by its target (1e-6 of the size, 1e-5 rad, 1e-6 rad); > 1 means too coarse.
+double interval_error(const RailExport& rx, const KeySample& a, const KeySample& b, double size, bool positions) {
+  const double td = b.time - a.time;
+  if (!(td > 0.0)) return 0.0;
+  const RailSample want = rx.sample_exact(a.time + 0.5 * td);
+  double worst = 0.0;
+  if (positions) {
+    const glm::dvec3 p = hermite(a.at.transform.position, a.velocity_out, b.at.transform.position, b.velocity_in, td, 0.5);
+    worst = std::max(worst, glm::length(p - want.transform.position) / (1e-6 * size));
+  }
+  auto rate = [](const glm::dvec3& w, const glm::dquat& q) { return 0.5 * (glm::dquat(0.0, w.x, w.y, w.z) * q); };
+  const glm::dquat qa = glm::normalize(a.at.transform.rotation);
+  const double sign = glm::dot(qa, b.at.transform.rotation) < 0.0 ? -1.0 : 1.0;
+  const glm::dquat qb = sign * glm::normalize(b.at.transform.rotation);
+  const glm::dquat q = glm::normalize(hermite(qa, rate(a.spin_out, qa), qb, rate(b.spin_in, qb), td, 0.5));
+  const glm::dquat d = glm::conjugate(q) * glm::normalize(want.transform.rotation);
+  const double angle = 2.0 * std::asin(std::min(1.0, glm::length(glm::dvec3(d.x, d.y, d.z))));
+  worst = std::max(worst, angle / 1e-5);
+  if (rx.rail.has_camera()) {
+    const double yfov = hermite(a.at.yfov, a.yfov_out, b.at.yfov, b.yfov_in, td, 0.5);
+    worst = std::max(worst, std::fabs(yfov - want.yfov) / 1e-6);
+  }
+  return worst;
+}
+
+// Adds a key in the middle of every interval whose middle misses the rail by more than a quarter
+// of a target, until none does (or an interval is down to 1e-6 s, or the keys reach max_keys).
+Status refine_keys(const RailExport& rx, std::vector<KeySample>* keys) {
+  glm::dvec3 lo(0.0), hi(0.0);
+  for (std::size_t k = 0; k < keys->size(); ++k) {
+    const glm::dvec3& p = (*keys)[k].at.transform.position;
+    lo = k ? glm::min(lo, p) : p;
+    hi = k ? glm::max(hi, p) : p;
+  }
+  const double size = std::max(glm::length(hi - lo), 1e-9);
+  const bool positions = rx.rail.timing_mode() != TimingMode::kKeys;  // keys timing: exact Bézier keys
+  for (int pass = 0; pass < 24; ++pass) {
+    std::vector<KeySample> refined;
+    bool added = false;
+    for (std::size_t k = 0; k < keys->size(); ++k) {
+      refined.push_back((*keys)[k]);
+      if (k + 1 == keys->size()) break;
+      const KeySample& a = (*keys)[k];
+      const KeySample& b = (*keys)[k + 1];
+      const double td = b.time - a.time;
+      if (td > 1e-6 && interval_error(rx, a, b, size, positions) > 0.25) {
+        refined.push_back(sample_key(rx, a.time + 0.5 * td, false, 0.5 * td, 0.5 * td));
+        added = true;
+      }
+    }
+    if (refined.size() > rx.options.max_keys)
+      return Status(ErrorCode::kLimitExceeded, rx.where,
+                    "following the rail within the export's accuracy needs more than max_keys = " +
+                        std::to_string(rx.options.max_keys) + " keys");
+    *keys = std::move(refined);
+    if (!added) break;
+  }
+  return Status();
+}
+
+// Other timings: the keys' exact positions with the velocity on either side as tangents.
+Status sampled_translation(const RailExport& rx, const std::vector<KeySample>& samples, TranslationKeys* keys) {
+  for (const KeySample& key : samples) {
+    keys->times.push_back(key.time);
+    for (const glm::dvec3& v : {key.velocity_in, key.at.transform.position, key.velocity_out})
       if (Status st = push_vec(rx.vec_to_gltf(v), rx.where, &keys->values); !st) return st;
   }
   return Status();
 }
 
-Status write_translation(const RailExport& rx, int node_index, ExportDoc* out) {
+Status write_translation(const RailExport& rx, const std::vector<KeySample>& samples, int node_index, ExportDoc* out) {
   TranslationKeys keys;
-  if (Status s = rx.rail.timing_mode() == TimingMode::kKeys ? keyed_translation(rx, &keys) : sampled_translation(rx, &keys);
+  if (Status s = rx.rail.timing_mode() == TimingMode::kKeys ? keyed_translation(rx, &keys)
+                                                            : sampled_translation(rx, samples, &keys);
       !s)
     return s;
   // CUBICSPLINE needs two keys (found by fuzz_export_roundtrip: a zero-duration rail has one
@@ -291,8 +496,9 @@ Status write_translation(const RailExport& rx, int node_index, ExportDoc* out) {
   return Status();
 }
 
-// The rail at the frame rate, in glTF's frame: rotations (kept in one hemisphere), scales and
-// yfov, and the first frame (the node's rest values and the camera's).
+// The sampled keys in glTF's frame as CUBICSPLINE data (in-tangent, value, out-tangent per key):
+// rotations (kept in one hemisphere; tangents dq/dt = (0, w) q / 2 from the angular velocity),
+// scales and yfov; and the first key (the node's rest values and the camera's).
 struct FrameKeys {
   std::vector<float> times, rotations, scales, yfovs;
   bool scaled = false, yfov_changes = false;
@@ -301,35 +507,60 @@ struct FrameKeys {
   glm::dquat first_rotation{1.0, 0.0, 0.0, 0.0};
 };
 
-Status sample_frames(const RailExport& rx, FrameKeys* f) {
-  const std::vector<double> frames = frame_times(rx.rail, rx.options.fps);
-  if (Status s = times_to_f32(frames, rx.where + "/rotation", &f->times); !s) return s;
+Status push_quat(const glm::dquat& q, const std::string& where, std::vector<float>* out) {
+  for (double c : {q.x, q.y, q.z, q.w}) {
+    float value = 0.0f;
+    if (Status st = to_f32(c, where, &value); !st) return st;
+    out->push_back(value);
+  }
+  return Status();
+}
+
+Status sample_frames(const RailExport& rx, const std::vector<KeySample>& samples, FrameKeys* f) {
+  std::vector<double> times;
+  for (const KeySample& key : samples) times.push_back(key.time);
+  if (Status s = times_to_f32(times, rx.where + "/rotation", &f->times); !s) return s;
   glm::dquat previous(1.0, 0.0, 0.0, 0.0);
-  double first_yfov = 0.0;
-  for (std::size_t j = 0; j < frames.size(); ++j) {
-    const RailSample s = rx.sample(frames[j]);
-    Transform app = s.transform;
+  const double first_yfov = samples.front().at.yfov;
+  const std::size_t n = samples.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const KeySample& key = samples[j];
+    Transform app = key.at.transform;
     app.rotation = glm::normalize(app.rotation);
+    // Tangents in the rail's frame, converted like values (the map is linear); none outside the keys.
+    auto tangent = [&](const glm::dvec3& w) {
+      Transform t;
+      t.rotation = 0.5 * (glm::dquat(0.0, w.x, w.y, w.z) * app.rotation);
+      return app_to_gltf(t, rx.options.up_axis, rx.options.unit_scale).rotation;
+    };
+    auto scale_rate = [&](const glm::dvec3& v) {
+      Transform t;
+      t.scale = v;
+      return app_to_gltf(t, rx.options.up_axis, rx.options.unit_scale).scale;
+    };
     const Transform g = app_to_gltf(app, rx.options.up_axis, rx.options.unit_scale);
-    glm::dquat q = g.rotation;
-    if (j > 0 && glm::dot(q, previous) < 0.0) q = -q;  // one hemisphere: no long-way slerps
+    const double sign = j > 0 && glm::dot(g.rotation, previous) < 0.0 ? -1.0 : 1.0;  // one hemisphere
+    const glm::dquat q = sign * g.rotation;
     previous = q;
-    for (double c : {q.x, q.y, q.z, q.w}) {
-      float value = 0.0f;
-      if (Status st = to_f32(c, rx.where + "/rotation", &value); !st) return st;
-      f->rotations.push_back(value);
-    }
-    if (Status st = push_vec(g.scale, rx.where + "/scale", &f->scales); !st) return st;
+    const glm::dquat zero(0.0, 0.0, 0.0, 0.0);
+    const glm::dquat in = j > 0 ? sign * tangent(key.spin_in) : zero, out = j + 1 < n ? sign * tangent(key.spin_out) : zero;
+    for (const glm::dquat& e : {in, q, out})
+      if (Status st = push_quat(e, rx.where + "/rotation", &f->rotations); !st) return st;
+    const glm::dvec3 s_in = j > 0 ? scale_rate(key.scale_in) : glm::dvec3(0.0);
+    const glm::dvec3 s_out = j + 1 < n ? scale_rate(key.scale_out) : glm::dvec3(0.0);
+    for (const glm::dvec3& e : {s_in, g.scale, s_out})
+      if (Status st = push_vec(e, rx.where + "/scale", &f->scales); !st) return st;
     if (g.scale != glm::dvec3(1.0)) f->scaled = true;
-    float fy = 0.0f;
-    if (Status st = to_f32(s.yfov, rx.where + "/camera/yfov", &fy); !st) return st;
-    f->yfovs.push_back(fy);
+    for (double e : {j > 0 ? key.yfov_in : 0.0, key.at.yfov, j + 1 < n ? key.yfov_out : 0.0}) {
+      float fy = 0.0f;
+      if (Status st = to_f32(e, rx.where + "/camera/yfov", &fy); !st) return st;
+      f->yfovs.push_back(fy);
+    }
     if (j == 0) {
-      f->first = s;
-      first_yfov = s.yfov;
+      f->first = key.at;
       f->first_position = g.position;
       f->first_rotation = q;
-    } else if (s.yfov != first_yfov) {
+    } else if (key.at.yfov != first_yfov) {
       f->yfov_changes = true;
     }
   }
@@ -412,7 +643,8 @@ Status write_camera_channels(const RailExport& rx, std::size_t camera, ExportDoc
 
 // A perspective camera with the first frame's values (a finite zfar), and its yfov channel through
 // KHR_animation_pointer when the yfov changes.
-Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, json* node, ExportDoc* out) {
+Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, const char* interpolation, json* node,
+                    ExportDoc* out) {
   const std::size_t camera_index = out->cameras.size();
   float zn = 0.0f, zf = 0.0f;
   if (Status st = to_f32(f.first.znear / rx.options.unit_scale, rx.where + "/camera/znear", &zn); !st) return st;
@@ -422,24 +654,37 @@ Status write_camera(const RailExport& rx, const FrameKeys& f, int frame_input, j
   out->cameras.push_back({{"name", (*node)["name"]},
                           {"type", "perspective"},
                           {"perspective",
-                           {{"yfov", static_cast<double>(f.yfovs.front())},
+                           {{"yfov", f32(f.first.yfov)},
                             {"znear", static_cast<double>(zn)},
                             {"zfar", static_cast<double>(zf)}}}});
   (*node)["camera"] = camera_index;
   if (Status st = write_camera_channels(rx, camera_index, out); !st) return st;
   if (f.yfov_changes && rx.rail.channels().yfov.empty()) {
     const int output = out->buffer.add(f.yfovs, "SCALAR", f.yfovs.size(), false);
-    out->add_channel(frame_input, output, "LINEAR", camera_pointer(camera_index, "yfov"));
+    out->add_channel(frame_input, output, interpolation, camera_pointer(camera_index, "yfov"));
     out->uses_pointer = true;
   }
   return Status();
 }
 
-// Rotation, scale (when some frame is not (1, 1, 1)) and yfov at the frame rate (LINEAR), or the
-// rail's time-keyed channels as they are; the node's rest values and its camera.
-Status write_frame_channels(const RailExport& rx, int node_index, json* node, ExportDoc* out) {
+// CUBICSPLINE data of `components` numbers per element, or, with a single key (CUBICSPLINE needs
+// two), its value alone as LINEAR.
+const char* cubic_or_single(std::vector<float>* data, std::size_t components) {
+  if (data->size() != 3 * components) return "CUBICSPLINE";
+  *data = std::vector<float>(data->begin() + static_cast<long>(components), data->begin() + static_cast<long>(2 * components));
+  return "LINEAR";
+}
+
+// Rotation, scale (when some key is not (1, 1, 1)) and yfov as CUBICSPLINE keys with the rail's
+// rates as tangents, or the rail's time-keyed channels as they are; the node's rest values and
+// its camera.
+Status write_frame_channels(const RailExport& rx, const std::vector<KeySample>& samples, int node_index, json* node,
+                            ExportDoc* out) {
   FrameKeys f;
-  if (Status s = sample_frames(rx, &f); !s) return s;
+  if (Status s = sample_frames(rx, samples, &f); !s) return s;
+  const char* interpolation = cubic_or_single(&f.rotations, 4);
+  cubic_or_single(&f.scales, 3);
+  cubic_or_single(&f.yfovs, 1);
   const RailChannels& channels = rx.rail.channels();
   const int frame_input = out->buffer.add(f.times, "SCALAR", f.times.size(), true);
   if (!channels.rotation.empty()) {
@@ -447,20 +692,39 @@ Status write_frame_channels(const RailExport& rx, int node_index, json* node, Ex
     if (Status s = write_time_channel(rx, channels.rotation, ChannelKind::kRotation, "rotation", target, out); !s) return s;
   } else {
     const int rotation_output = out->buffer.add(f.rotations, "VEC4", f.rotations.size() / 4, false);
-    out->add_channel(frame_input, rotation_output, "LINEAR", node_target(node_index, "rotation"));
+    out->add_channel(frame_input, rotation_output, interpolation, node_target(node_index, "rotation"));
   }
   if (!channels.scale.empty()) {
     json target = node_target(node_index, "scale");
     if (Status s = write_time_channel(rx, channels.scale, ChannelKind::kScale, "scale", target, out); !s) return s;
   } else if (f.scaled) {
     const int output = out->buffer.add(f.scales, "VEC3", f.scales.size() / 3, false);
-    out->add_channel(frame_input, output, "LINEAR", node_target(node_index, "scale"));
+    out->add_channel(frame_input, output, interpolation, node_target(node_index, "scale"));
   }
   // Rest values: the first frame (what a viewer shows without playing the animation).
   (*node)["translation"] = {f32(f.first_position.x), f32(f.first_position.y), f32(f.first_position.z)};
   (*node)["rotation"] = {f32(f.first_rotation.x), f32(f.first_rotation.y), f32(f.first_rotation.z), f32(f.first_rotation.w)};
-  if (rx.rail.has_camera()) return write_camera(rx, f, frame_input, node, out);
+  if (rx.rail.has_camera()) return write_camera(rx, f, frame_input, interpolation, node, out);
   return Status();
+}
+
+// The keys of a rail's sampled channels: every 1/fps s, the knot times, and where it passes a
+// knot or a roll/scale/yfov key; refused beyond options.max_keys before any is made.
+Result<std::vector<KeySample>> rail_keys(const RailExport& rx) {
+  const double T = rx.rail.duration();
+  const double estimate = T * rx.options.fps + 2.0 + static_cast<double>(rx.rail.path().knots().size()) +
+                          static_cast<double>(rx.rail.key_distances().size());
+  if (!(estimate <= static_cast<double>(rx.options.max_keys))) {
+    return Status(ErrorCode::kLimitExceeded, rx.where,
+                  "a motion of " + std::to_string(T) + " s at " + std::to_string(rx.options.fps) + " fps needs about " +
+                      std::to_string(estimate) + " keys, more than the limit of " + std::to_string(rx.options.max_keys) +
+                      " (GltfExportOptions::max_keys; lower the fps)");
+  }
+  std::vector<double> events;
+  const std::vector<double> times = with_event_times(rx.rail, frame_times(rx.rail, rx.options.fps), &events);
+  std::vector<KeySample> keys = sample_keys(rx, times, events);
+  if (Status s = refine_keys(rx, &keys); !s) return s;
+  return keys;
 }
 
 // Rail r: its node, named after the rail, with every channel.
@@ -469,8 +733,10 @@ Status export_rail(const ExportSource& source, const GltfExportOptions& options,
   const std::size_t r = source.number;
   const int node_index = static_cast<int>(out->doc["nodes"].size());
   json node = {{"name", rx.rail.name().empty() ? "rail " + std::to_string(r) : rx.rail.name()}};
-  if (Status s = write_translation(rx, node_index, out); !s) return s;
-  if (Status s = write_frame_channels(rx, node_index, &node, out); !s) return s;
+  Result<std::vector<KeySample>> keys = rail_keys(rx);
+  if (!keys) return keys.status();
+  if (Status s = write_translation(rx, keys.value(), node_index, out); !s) return s;
+  if (Status s = write_frame_channels(rx, keys.value(), node_index, &node, out); !s) return s;
   out->doc["nodes"].push_back(node);
   return Status();
 }

@@ -268,6 +268,9 @@ struct GltfExportOptions {
   double fps = 60.0;
   /// true: GLB container; false: .gltf JSON with the buffer embedded as a base64 data: URI.
   bool binary = true;
+  /// Most keys one rail's sampled channels may get (about duration x fps, plus its knots and
+  /// keys): a longer motion or a higher fps is kLimitExceeded at "/rails/N" before any key is made.
+  std::size_t max_keys = 1000000;
   /// Animation name written into the file.
   std::string animation_name = "pathrail";
   /// Up axis of the rails: kZUp converts them back to glTF's Y-up on export (app_to_gltf on every

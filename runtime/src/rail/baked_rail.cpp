@@ -169,6 +169,17 @@ CrossingQuery BakedRail::crossed(double t0, double t1, MarkerCrossing* out, std:
 
 const RailChannels& BakedRail::channels() const noexcept { return extras().keys().channels; }
 
+std::vector<double> BakedRail::key_distances() const {
+  const detail::KeyExtras& keys = extras().keys();
+  std::vector<double> out;
+  if (has_roll_) out.insert(out.end(), keys.roll.key_positions().begin(), keys.roll.key_positions().end());
+  if (has_scale_) out.insert(out.end(), keys.scale.key_positions().begin(), keys.scale.key_positions().end());
+  if (has_yfov_keys_) out.insert(out.end(), keys.yfov.key_positions().begin(), keys.yfov.key_positions().end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 double BakedRail::channel_origin() const noexcept {
   if (has_channels_) return start_ - extras().keys().channel_clock;
   if (timing_mode_ == TimingMode::kKeys) return start_ - path().start_time();

@@ -84,6 +84,9 @@ class BakedRail {
   /// When the motion begins, and how long it lasts (seconds): T of the rail file format.
   double start_time() const noexcept { return start_; }
   double duration() const noexcept { return duration_; }
+  /// The distances along the path of the rail's roll, scale and yfov keys, ascending (where those
+  /// curves' second derivatives can jump: exporters put a key there).
+  std::vector<double> key_distances() const;
   /// The time-keyed channels (rail file `channels`; all empty when the rail has none).
   const RailChannels& channels() const noexcept;
   /// The rail time at which channel time 0 falls: a channel key at time k plays at rail time

@@ -55,6 +55,8 @@ class KeyCurve {
   /// d value / dx (0 where the curve holds an end value or has one key).
   T slope(double x) const noexcept;
   bool empty() const noexcept { return x_.empty(); }
+  /// The keys' x values (ascending, within one period on a closed curve).
+  const std::vector<double>& key_positions() const noexcept { return x_; }
 
  private:
   // The interval [x0, x1] of keys i, j that (wrapped) x falls in; false where x is outside the
