@@ -21,7 +21,7 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 }  // namespace
 
 int run_convert(const Argv& argv) {
-  std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--up", "--unit-scale"};
+  std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--max-keys", "--up", "--unit-scale"};
   value_flags.insert(value_flags.end(), std::begin(kBudgetFlags), std::end(kBudgetFlags));
   value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
   const Args args(argv, value_flags, {});
@@ -30,7 +30,7 @@ int run_convert(const Argv& argv) {
   if (!to) usage_error("--to is required (bezier)");
   const std::string& filename = args.positional()[0];
   if (*to != "gltf")
-    for (const char* flag : {"--up", "--unit-scale", "--max-rail-segments", "--max-follow-work"})
+    for (const char* flag : {"--up", "--unit-scale", "--max-rail-segments", "--max-follow-work", "--fps", "--max-keys"})
       if (args.has(flag)) usage_error(std::string(flag) + " goes with --to gltf");
   if (*to == "bezier") {
     const RailFile file = load_rail_file(filename);
@@ -50,7 +50,6 @@ int run_convert(const Argv& argv) {
   }
   if (*to == "svg") return convert_to_svg(args, filename);
   if (*to == "gltf") return convert_to_gltf(args, filename);
-  if (args.has("--fps")) usage_error("--fps goes with --to gltf");
   for (const std::string& flag : svg_value_flags())
     if (args.has(flag)) usage_error(flag + " goes with --to svg");
   usage_error("--to " + *to + ": unknown target (this build converts to: bezier, rail, svg, gltf)");

@@ -98,7 +98,7 @@ RailFile load_gltf_rail_file(const std::string& filename, const Args* args) {
   if (args) parse_axes(*args, &read_options.up_axis, &read_options.unit_scale);
   Result<GltfDocument> doc = read_gltf_file(filename, read_options);
   if (!doc) input_error(file_error_line(filename, doc.status()));
-  for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
+  for (const std::string& w : doc->warnings) print_error_line(filename + ": warning: " + w);
   RailFile file;
   std::set<std::string> taken;
   for (std::size_t a = 0; a < doc->animations.size(); ++a) {
@@ -108,7 +108,7 @@ RailFile load_gltf_rail_file(const std::string& filename, const Args* args) {
       const std::string name = rail_name(doc.value(), a, node, taken);
       taken.insert(name);
       for (const std::string& w : rail->warnings)
-        std::fprintf(stderr, "%s: warning: animations[%zu], node %d: %s\n", filename.c_str(), a, node, w.c_str());
+        print_error_line(filename + ": warning: animations[" + std::to_string(a) + "], node " + std::to_string(node) + ": " + w);
       rail->path.name = rail->rail.name = rail->rail.path = name;
       file.paths.push_back(std::move(rail->path));
       file.rails.push_back(std::move(rail->rail));
@@ -130,6 +130,7 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
     if (!f || !(*f > 0.0) || !std::isfinite(*f)) usage_error("--fps must be a positive number");
     options.fps = *f;
   }
+  if (auto v = args.value("--max-keys")) options.max_keys = static_cast<std::size_t>(parse_count(*v, "--max-keys"));
   parse_axes(args, &options.up_axis, &options.unit_scale);
   const BuildOptions budgets = build_budget_options(args);
   const RailFile file = load_rail_file(filename);
@@ -152,7 +153,6 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
 
 int sample_gltf(const Args& args, const std::string& filename, double fps, std::optional<double> start,
                 long long frames, std::optional<double> duration, const std::string& format) {
-  if (args.has("--rail")) usage_error("--rail is for rail files; a glTF file takes --animation NAME|INDEX");
   GltfReadOptions read_options;
   parse_axes(args, &read_options.up_axis, &read_options.unit_scale);
   doing(filename, "reading the glTF file");

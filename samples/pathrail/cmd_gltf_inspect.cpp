@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cmd_gltf.hpp"
+#include "cli_output.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace pathrail::cli {
@@ -102,7 +103,7 @@ int inspect_gltf(const Args& args, const std::string& filename) {
     if (args.has(flag)) usage_error(std::string(flag) + " is for rail files");
   Result<GltfDocument> doc = read_gltf_file(filename);
   if (!doc) input_error(file_error_line(filename, doc.status()));
-  for (const std::string& w : doc->warnings) std::fprintf(stderr, "%s: warning: %s\n", filename.c_str(), w.c_str());
+  for (const std::string& w : doc->warnings) print_error_line(filename + ": warning: " + w);
   emit(std::nullopt, args.has("--json") ? json_report(doc.value()) : text_report(filename, doc.value()));
   return kExitOk;
 }

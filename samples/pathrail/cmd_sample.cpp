@@ -57,7 +57,9 @@ int run_sample(const Argv& argv) {
     for (const char* flag : {"--fps", "--start", "--frames", "--duration", "--velocity", "--crossings"})
       if (args.has(flag)) usage_error(std::string("--at-distance places the rail without time: ") + flag + " does not apply");
   }
-  if (is_gltf_filename(filename)) {
+  // A glTF file is sampled per the glTF spec (its own columns), or with --rail as the rails its
+  // animated nodes convert to (the rail columns).
+  if (is_gltf_filename(filename) && !args.has("--rail")) {
     if (args.has("--at-distance")) usage_error("--at-distance is for rail files");
     if (args.has("--crossings")) usage_error("--crossings is for rail files (glTF has no markers)");
     for (const char* flag : {"--max-rail-segments", "--max-follow-work"})

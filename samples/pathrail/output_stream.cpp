@@ -1,11 +1,9 @@
 #include "output_stream.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 
 namespace pathrail::cli {
 
@@ -32,8 +30,8 @@ void OutputStream::flush() {
   if (file_) {
     const Status s = writer_.write(buffer_);
     if (!s) input_error(*file_ + ": " + s.message());
-  } else if (std::fwrite(buffer_.data(), 1, buffer_.size(), stdout) != buffer_.size()) {
-    input_error(std::string("standard output: cannot write: ") + std::strerror(errno));
+  } else {
+    write_stdout(buffer_);  // a closed pipe ends the verb quietly there, other errors are exit 1
   }
   buffer_.clear();
 }
@@ -43,8 +41,6 @@ void OutputStream::finish() {
   if (file_) {
     const Status s = writer_.commit();
     if (!s) input_error(*file_ + ": " + s.message());
-  } else if (std::fflush(stdout) != 0) {
-    input_error(std::string("standard output: cannot write: ") + std::strerror(errno));
   }
 }
 

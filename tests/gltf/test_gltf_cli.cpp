@@ -4,7 +4,10 @@
 #include <doctest/doctest.h>
 
 #include "../cli/cli_runner.hpp"
+#include <nlohmann/json.hpp>
+
 #include "pathrail/gltf.hpp"
+#include "pathrail/json.hpp"
 
 namespace {
 const std::string kSamples = std::string(PATHRAIL_SOURCE_DIR) + "/samples/data/";
@@ -73,6 +76,64 @@ SUBCASE("--up and --unit-scale on convert --to gltf and sample") {
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --unit-scale -1").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --up q").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --up z").exit_code == 2);
+}
+
+SUBCASE("inspect, convert --to rail|bezier and the rail verbs read glTF files") {
+  const std::string box = kGltf + "BoxAnimated/glTF-Binary/BoxAnimated.glb";
+  const CliResult text = run_cli("inspect '" + box + "'");
+  INFO(text.err);
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("1 animations") != std::string::npos);
+  CHECK(text.out.find("channel 0: node 2 rotation, LINEAR, 2 keys, 1.25 .. 2.5 s") != std::string::npos);
+  CHECK(text.out.find("node 0: animated by 0") != std::string::npos);
+  const CliResult json = run_cli("inspect '" + box + "' --json");
+  REQUIRE(json.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  CHECK(j["animations"][0]["channels"].size() == 2);
+  CHECK(j["animations"][0]["channels"][1]["keys"] == 4);
+  // Converted: a rail file (version 2) that reads back and samples as the file's animation does.
+  const CliResult rails = run_cli("convert '" + box + "' --to rail");
+  INFO(rails.err);
+  REQUIRE(rails.exit_code == 0);
+  pathrail::Result<pathrail::RailFile> file = pathrail::read_rail_json(rails.out);
+  INFO(file.status().to_string());
+  REQUIRE(file.ok());
+  REQUIRE(file->rails.size() == 2);
+  CHECK(file->rails[0].name == "animation 0/node 0");
+  CHECK(file->rails[1].channels.rotation.times.size() == 2);
+  const CliResult bezier = run_cli("convert '" + box + "' --to bezier");
+  REQUIRE(bezier.exit_code == 0);
+  CHECK(bezier.out.find("\"kind\": \"bezier\"") != std::string::npos);
+  // A rail verb on a glTF file: its animated node as a rail, sampled at the file's times.
+  const CliResult sampled = run_cli("sample '" + box + "' --rail 'animation 0/node 2' --fps 1 --frames 3");
+  INFO(sampled.err);
+  REQUIRE(sampled.exit_code == 0);
+  CHECK(sampled.out.find("frame,time,distance,") == 0);
+  CHECK(run_cli("eval '" + box + "' --path 'animation 0/node 0' --time 0.5").exit_code == 0);
+  // Errors keep the rules: a bad glTF is exit 1 naming the file; an unknown target exit 2.
+  const std::string missing = std::string(PATHRAIL_TEST_OUTPUT) + "/no-such-file.glb";
+  const CliResult gone = run_cli("inspect '" + missing + "'");
+  CHECK(gone.exit_code == 1);
+  CHECK(gone.err.find("no-such-file.glb") != std::string::npos);
+  CHECK(run_cli("convert '" + box + "' --to nonsense").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --max-keys 10").exit_code == 1);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --max-keys x").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --max-keys 10").exit_code == 2);
+}
+
+SUBCASE("sample FILE.glb --camera appends yfov,znear,zfar for camera nodes") {
+  // A rail file with a camera whose yfov is keyed, exported, then sampled as glTF with --camera.
+  const std::string out = std::string(PATHRAIL_TEST_OUTPUT) + "/cli_camera.glb";
+  REQUIRE(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf -o '" + out + "'").exit_code == 0);
+  const CliResult plain = run_cli("sample '" + out + "' --frames 2");
+  const CliResult cam = run_cli("sample '" + out + "' --frames 2 --camera");
+  INFO(cam.err);
+  REQUIRE(plain.exit_code == 0);
+  REQUIRE(cam.exit_code == 0);
+  CHECK(cam.out.find("frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz,yfov,znear,zfar\n") == 0);
+  CHECK(plain.out.find("frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz\n") == 0);
+  CHECK(cam.out.find(",500\n") != std::string::npos);  // the demo camera's zfar, last
+  CHECK(run_cli("sample '" + kSamples + "camera_rail.json' --camera").exit_code == 2);
 }
 
 SUBCASE("demo also writes the rails as glTF") {
