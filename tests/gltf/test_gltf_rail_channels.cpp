@@ -247,3 +247,28 @@ TEST_CASE("a rail with time-keyed channels exports to glTF and converts back unc
     }
   }
 }
+
+TEST_CASE("a cubic rotation whose interpolant passes through zero takes the nearer key, never (0, 0, 0, 0)") {
+  // Keys q and -q with zero tangents: the Hermite form is exactly zero half way.
+  GltfSampler s;
+  s.interpolation = GltfInterpolation::kCubicSpline;
+  s.components = 4;
+  s.times = {0.0, 1.0};
+  s.values = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, /* key 1 */ 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0};
+  for (double t : {0.25, 0.5, 0.75}) {
+    double q[4];
+    sample_gltf_sampler(s, true, t, q);
+    INFO("t=", t);
+    CHECK(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) == doctest::Approx(1.0));
+    CHECK(std::fabs(q[3]) == doctest::Approx(1.0));
+  }
+  // The same through a rail's time-keyed channel.
+  TimeChannel ch;
+  ch.interpolation = KeyInterpolation::kCubicSpline;
+  ch.times = s.times;
+  ch.values = s.values;
+  RailChannels channels;
+  channels.rotation = ch;
+  const glm::dquat mid = channels.rotation_at(0.5);
+  CHECK(std::fabs(mid.w) == 1.0);
+}

@@ -147,10 +147,14 @@ Result<RailFile> read_text(std::string_view text, const JsonReadOptions& options
   limits.max_depth = options.max_depth;
   limits.max_string_bytes = options.max_string_bytes;
   if (Status s = importers::sax_prepass(text, limits, kDialect); !s.ok()) return s;
-  // The pre-pass bounded the depth, so the DOM (and its recursive destructor) is safe.
-  Json root = Json::parse(text.begin(), text.end());
-  // Whatever happens next (out of memory included), the DOM goes without allocating.
+  // The pre-pass bounded the depth, so the DOM (and its recursive destructor) is safe. Parsed into
+  // a value of this frame, taken apart without allocating whatever happens (out of memory
+  // included, also half way through the parse: Json::parse would unwind through its half-built
+  // value, whose destructor allocates, and terminate).
+  Json root;
   const importers::DismantleOnExit<Json> dismantle{root};
+  nlohmann::detail::json_sax_dom_parser<Json> dom(root, /*allow_exceptions=*/true);
+  Json::sax_parse(text.begin(), text.end(), &dom);
   Reader reader(options);
   RailFile file;
   if (Status s = reader.read_file(root, &file); !s.ok()) return s;
