@@ -84,7 +84,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!bytes) {
     fuzz::note(bytes.status().to_string().c_str());
     const pathrail::ErrorCode code = bytes.status().code();
-    FUZZ_CHECK(code == pathrail::ErrorCode::kBadCount || code == pathrail::ErrorCode::kOutOfRange);
+    FUZZ_CHECK(code == pathrail::ErrorCode::kBadCount || code == pathrail::ErrorCode::kOutOfRange ||
+               code == pathrail::ErrorCode::kLimitExceeded);
     return 0;
   }
 

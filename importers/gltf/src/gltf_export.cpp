@@ -432,8 +432,11 @@ double interval_error(const RailExport& rx, const KeySample& a, const KeySample&
 }
 
 // Adds a key in the middle of every interval whose middle misses the rail by more than a quarter
-// of a target, until none does (or an interval is down to 1e-6 s, or the keys reach max_keys).
-Status refine_keys(const RailExport& rx, std::vector<KeySample>* keys) {
+// of a target, until none does, an interval is down to 1e-6 s or to neighbouring float32 times,
+// or the keys reach 8 times the frame keys plus 1,000 (or max_keys): where the rail turns without
+// bound (a cusp) it is followed as far as that allows.
+void refine_keys(const RailExport& rx, std::vector<KeySample>* keys) {
+  const std::size_t cap = std::min(rx.options.max_keys, 8 * keys->size() + 1000);
   glm::dvec3 lo(0.0), hi(0.0);
   for (std::size_t k = 0; k < keys->size(); ++k) {
     const glm::dvec3& p = (*keys)[k].at.transform.position;
@@ -451,19 +454,16 @@ Status refine_keys(const RailExport& rx, std::vector<KeySample>* keys) {
       const KeySample& a = (*keys)[k];
       const KeySample& b = (*keys)[k + 1];
       const double td = b.time - a.time;
-      if (td > 1e-6 && interval_error(rx, a, b, size, positions) > 0.25) {
+      const double middle = rx.key_time(a.time + 0.5 * td);
+      if (td > 1e-6 && middle > a.time && middle < b.time && refined.size() + (keys->size() - k) < cap &&
+          interval_error(rx, a, b, size, positions) > 0.25) {
         refined.push_back(sample_key(rx, a.time + 0.5 * td, false, 0.5 * td, 0.5 * td));
         added = true;
       }
     }
-    if (refined.size() > rx.options.max_keys)
-      return Status(ErrorCode::kLimitExceeded, rx.where,
-                    "following the rail within the export's accuracy needs more than max_keys = " +
-                        std::to_string(rx.options.max_keys) + " keys");
     *keys = std::move(refined);
     if (!added) break;
   }
-  return Status();
 }
 
 // Other timings: the keys' exact positions with the velocity on either side as tangents.
@@ -723,7 +723,7 @@ Result<std::vector<KeySample>> rail_keys(const RailExport& rx) {
   std::vector<double> events;
   const std::vector<double> times = with_event_times(rx.rail, frame_times(rx.rail, rx.options.fps), &events);
   std::vector<KeySample> keys = sample_keys(rx, times, events);
-  if (Status s = refine_keys(rx, &keys); !s) return s;
+  refine_keys(rx, &keys);
   return keys;
 }
 
