@@ -28,6 +28,22 @@ double floor_mod(double x, double period) {
 
 const FollowTrack kNoFollowTrack;  // the track of a rail without follow timing
 
+// A cubic-c1 rotation segment from key a to key b at segment parameter u (for a segment of no
+// length) and path distance `distance` (the arc-length fraction f of the others); a at f <= 0, b at
+// f >= 1 exactly (rail_extras.hpp, rail_builder.cpp).
+glm::dquat c1_rotation(const detail::RotationC1Segment& c, const glm::dquat& a, const glm::dquat& b, double u,
+                       double distance) noexcept {
+  if (!(c.inv_length > 0.0)) return slerp_short(a, b, u);
+  const double f = (distance - c.start) * c.inv_length;
+  if (!(f > 0.0)) return a;
+  if (f >= 1.0) return b;
+  // Cubic Hermite basis (h(0) = 0, so no h00 term).
+  const double f2 = f * f, g = 1.0 - f;
+  const glm::dvec3 h = (f2 * (3.0 - 2.0 * f)) * c.v + (f * g * g) * c.m0 - (f2 * g) * c.m1;
+  const glm::dvec3 half = 0.5 * h;
+  return normalized(a * detail::quat_exp(glm::dquat(0.0, half.x, half.y, half.z)));
+}
+
 }  // namespace
 
 // The core a rail on a shared path costs (bench/README.md lists its bytes); the rest is extras_.
@@ -306,6 +322,7 @@ PATHRAIL_HOT_INLINE glm::dquat BakedRail::orientation(const Placement& p, const 
       const double u = p.at.u;
       if (u <= 0.0) q = a;
       else if (u >= 1.0) q = b;
+      else if (!x.keys().c1.empty()) q = c1_rotation(x.keys().c1[i], a, b, u, p.distance);
       else if (x.keys().squad_inner.empty()) q = slerp_short(a, b, u);
       else q = slerp_short(slerp_short(a, b, u), slerp_short(x.keys().squad_inner[i], x.keys().squad_inner[i + 1], u), 2.0 * u * (1.0 - u));
       break;

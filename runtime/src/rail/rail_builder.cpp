@@ -75,7 +75,7 @@ class RailBuilderAccess {
       if (!frames) frames = make_frame_table(*rail.path_);
       rail.frames_ = RailFrames(std::move(frames), *rail.path_, raw.orientation.up);
     } else {
-      bake_rotation_keys(raw.orientation, rail.path_->closed(), extras.get());
+      bake_rotation_keys(raw.orientation, *rail.path_, extras.get());
     }
     extras->up = raw.orientation.up;
     extras->target = raw.orientation.target;
@@ -269,11 +269,16 @@ class RailBuilderAccess {
     return Status();
   }
 
-  static void bake_rotation_keys(const RailOrientation& o, bool closed, detail::RailExtras* x) {
+  static void bake_rotation_keys(const RailOrientation& o, const BakedPath& path, detail::RailExtras* x) {
+    const bool closed = path.closed();
     std::vector<glm::dquat>& q = x->keys_to_fill().rotations;
     for (const glm::dquat& r : o.rotations) q.push_back(normalized(r));
     for (std::size_t i = 1; i < q.size(); ++i)
       if (qdot(q[i - 1], q[i]) < 0.0) q[i] = -q[i];  // neighbours in one hemisphere
+    if (o.interpolation == RotationInterpolation::kCubicC1) {
+      bake_rotation_c1(q, path, &x->keys_to_fill().c1);
+      return;
+    }
     if (o.interpolation != RotationInterpolation::kCubic) return;
     // Shoemake's squad inner points s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4);
     // the ends of an open path use s = q (so the end segments start and finish with the slerp's
@@ -296,6 +301,65 @@ class RailBuilderAccess {
       if (b.w < 0.0) b = -b;
       const glm::dquat l = quat_log(a) + quat_log(b);
       s[i] = normalized(q[i] * quat_exp(l * -0.25));
+    }
+  }
+
+  // The cubic-c1 spline: C1 in distance. Per segment i of length ds_i, v_i = 2 log(q_i^-1 q_i+1)
+  // (the rotation vector, the same in q_i's and q_i+1's body frames) and the chord rate
+  // w_i = v_i / ds_i. The knot's angular velocity per unit distance (body frame) is the
+  // length-weighted three-point estimate w_k = (ds_k w_k-1 + ds_k-1 w_k) / (ds_k-1 + ds_k); open
+  // ends take their one segment's w, a closed path wraps (the last knot is the first), a knot
+  // beside a segment of no length takes its other side's (none: zero). On segment i,
+  // q(f) = q_i Exp(h(f)) with h the cubic Hermite h(0) = 0, h(1) = v_i, h'(0) = ds_i w_i,
+  // h'(1) = Jr^-1(v_i) ds_i w_i+1: the body angular velocity is Jr(h) h' (Jr the right Jacobian of
+  // SO(3), Jr(0) = I), so d/ds at f = 0 is w_i and at f = 1 (q = q_i+1) is w_i+1 on both sides
+  // of every knot.
+  static glm::dvec3 right_jacobian_inverse(const glm::dvec3& phi, const glm::dvec3& x) {
+    const double theta = detail::norm(phi);
+    // Jr^-1 = I + [phi]x / 2 + (1 / theta^2 - cot(theta / 2) / (2 theta)) [phi]x^2, finite for theta < 2 pi.
+    const double c = theta < 1e-4 ? 1.0 / 12.0 + theta * theta / 720.0
+                                  : 1.0 / (theta * theta) - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
+    const glm::dvec3 px = detail::cross(phi, x);
+    return x + 0.5 * px + c * detail::cross(phi, px);
+  }
+
+  static void bake_rotation_c1(const std::vector<glm::dquat>& q, const BakedPath& path,
+                               std::vector<detail::RotationC1Segment>* out) {
+    const std::vector<double>& knots = path.cumulative_lengths();
+    const std::size_t n = q.size();
+    if (n < 2 || knots.size() != n) return;  // one key, or no segments: the key itself
+    const std::size_t segments = n - 1;
+    const double tiny = 1e-12 * std::max(1.0, path.length());
+    std::vector<double> ds(segments);
+    std::vector<glm::dvec3> v(segments), w(segments, glm::dvec3(0.0));
+    for (std::size_t i = 0; i < segments; ++i) {
+      glm::dquat r = glm::conjugate(q[i]) * q[i + 1];
+      if (r.w < 0.0) r = -r;
+      const glm::dquat l = quat_log(r);
+      v[i] = 2.0 * glm::dvec3(l.x, l.y, l.z);
+      ds[i] = knots[i + 1] - knots[i];
+      if (ds[i] > tiny) w[i] = v[i] / ds[i];
+    }
+    auto live = [&](std::size_t i) { return ds[i] > tiny; };
+    const bool closed = path.closed();
+    std::vector<glm::dvec3> omega(n, glm::dvec3(0.0));
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool has_prev = k > 0 || closed, has_next = k + 1 < n || closed;
+      const std::size_t prev = k > 0 ? k - 1 : segments - 1, next = k + 1 < n ? k : 0;
+      const bool a = has_prev && live(prev), b = has_next && live(next);
+      if (a && b) omega[k] = (ds[next] * w[prev] + ds[prev] * w[next]) / (ds[prev] + ds[next]);
+      else if (a) omega[k] = w[prev];
+      else if (b) omega[k] = w[next];
+    }
+    out->resize(segments);
+    for (std::size_t i = 0; i < segments; ++i) {
+      detail::RotationC1Segment& c = (*out)[i];
+      c.v = v[i];
+      c.start = knots[i];
+      if (!live(i)) continue;  // slerp
+      c.inv_length = 1.0 / ds[i];
+      c.m0 = omega[i] * ds[i];
+      c.m1 = right_jacobian_inverse(v[i], omega[i + 1] * ds[i]);
     }
   }
 };

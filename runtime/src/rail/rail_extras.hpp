@@ -32,10 +32,20 @@ struct TimingExtras {
   std::unique_ptr<const FollowTrack> follow;   // kFollow: rail time -> unwrapped distance along the path
 };
 
+// One segment of a cubic-c1 rotation spline: q(f) = q_i exp(h(f) / 2) with h the cubic Hermite
+// from 0 to v (the rotation vector of q_i^-1 q_i+1) with end derivatives m0 and m1 (per unit f),
+// f = (distance - start) * inv_length the arc-length fraction. inv_length 0: a segment of no
+// length, interpolated by slerp in u.
+struct RotationC1Segment {
+  glm::dvec3 v{0.0}, m0{0.0}, m1{0.0};
+  double start = 0.0, inv_length = 0.0;
+};
+
 // The rail's own keys: rotation keys, roll, scale and yfov curves, markers.
 struct KeyExtras {
   std::vector<glm::dquat> rotations;    // keys orientation: normalized, one hemisphere
   std::vector<glm::dquat> squad_inner;  // keys orientation, cubic: Shoemake's inner quadrangle points
+  std::vector<RotationC1Segment> c1;    // keys orientation, cubic-c1: one per segment
   KeyCurve<double> roll;
   KeyCurve<glm::dvec3> scale;
   KeyCurve<double> yfov;

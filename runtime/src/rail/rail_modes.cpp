@@ -95,12 +95,14 @@ const char* rotation_interpolation_name(RotationInterpolation interpolation) noe
   switch (interpolation) {
     case RotationInterpolation::kSlerp: return "slerp";
     case RotationInterpolation::kCubic: return "cubic";
+    case RotationInterpolation::kCubicC1: return "cubic-c1";
   }
   return "slerp";
 }
 
 bool parse_rotation_interpolation(const std::string& name, RotationInterpolation* out) noexcept {
-  for (RotationInterpolation r : {RotationInterpolation::kSlerp, RotationInterpolation::kCubic}) {
+  for (RotationInterpolation r :
+       {RotationInterpolation::kSlerp, RotationInterpolation::kCubic, RotationInterpolation::kCubicC1}) {
     if (name == rotation_interpolation_name(r)) {
       *out = r;
       return true;

@@ -21,14 +21,17 @@ enum class TimingMode : std::uint8_t {
 enum class WrapMode : std::uint8_t { kClamp, kLoop, kPingPong };
 
 enum class OrientationMode : std::uint8_t { kRmf, kTangent, kLookAt, kKeys };
-enum class RotationInterpolation : std::uint8_t { kSlerp, kCubic };
+/// How rotation keys are interpolated: kSlerp by the segment parameter; kCubic, Shoemake's squad
+/// (C1 in the global parameter); kCubicC1, a Hermite spline in the rotation's log space over the
+/// arc-length fraction of each segment, C1 in distance along the path (so under every timing).
+enum class RotationInterpolation : std::uint8_t { kSlerp, kCubic, kCubicC1 };
 
 /// The local axis of the moving object that points along travel.
 enum class ForwardAxis : std::uint8_t { kNegZ, kPosZ, kNegX, kPosX, kNegY, kPosY };
 
 // Rail-file names of the enums: "keys" | "speed" | "duration" | "distance-keys" | "profile" | "follow"; "clamp" | "loop" |
 // "ping-pong"; "rmf" | "tangent" | "look-at" | "keys"; "-z" | "+z" | "-x" | "+x" | "-y" | "+y";
-// "slerp" | "cubic". Each parse_* returns false on an unknown (or differently cased) name and then
+// "slerp" | "cubic" | "cubic-c1". Each parse_* returns false on an unknown (or differently cased) name and then
 // leaves *out unchanged.
 const char* timing_mode_name(TimingMode mode) noexcept;
 bool parse_timing_mode(const std::string& name, TimingMode* out) noexcept;
