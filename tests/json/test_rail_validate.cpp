@@ -83,12 +83,13 @@ TEST_SUITE("RailValidate") {
       REQUIRE(parse_forward_axis(forward_axis_name(static_cast<ForwardAxis>(i)), &a));
       CHECK(static_cast<int>(a) == i);
     }
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < 3; ++i) {
       RotationInterpolation r{};
       REQUIRE(parse_rotation_interpolation(rotation_interpolation_name(static_cast<RotationInterpolation>(i)), &r));
       CHECK(static_cast<int>(r) == i);
     }
     CHECK(std::string(forward_axis_name(ForwardAxis::kPosY)) == "+y");
+    CHECK(std::string(rotation_interpolation_name(RotationInterpolation::kCubicC1)) == "cubic-c1");
     CHECK(std::string(timing_mode_name(TimingMode::kDistanceKeys)) == "distance-keys");
     CHECK(std::string(wrap_mode_name(WrapMode::kPingPong)) == "ping-pong");
     CHECK(std::string(orientation_mode_name(OrientationMode::kLookAt)) == "look-at");

@@ -185,7 +185,12 @@ Status Reader::read_orientation_keys(const Json& v, const std::string& pointer, 
     std::string name;
     if (Status s = get_string(*interpolation, child(pointer, "interpolation"), &name); !s.ok()) return s;
     if (!parse_rotation_interpolation(name, &o->interpolation)) {
-      return unknown_value(child(pointer, "interpolation"), "interpolation", name, "slerp or cubic");
+      return unknown_value(child(pointer, "interpolation"), "interpolation", name, "slerp, cubic or cubic-c1");
+    }
+    // A version-1 reader does not know it.
+    if (o->interpolation == RotationInterpolation::kCubicC1 && version_ < 2) {
+      return Status(ErrorCode::kUnsupported, child(pointer, "interpolation"),
+                    "interpolation \"cubic-c1\" needs \"pathrail\": 2");
     }
   }
   return unknown_fields(v, pointer, {"mode", "forward", "rotations", "interpolation"});

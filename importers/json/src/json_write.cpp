@@ -40,6 +40,8 @@ bool needs_version_2(const RawRail& r) {
   if (r.has_camera && uses_path_anchors(r.camera.yfov_anchors)) return true;
   for (const RailMarker& m : r.markers)
     if (!m.key && m.ratio) return true;
+  if (r.orientation.mode == OrientationMode::kKeys && r.orientation.interpolation == RotationInterpolation::kCubicC1)
+    return true;
   return r.channels.any();
 }
 
