@@ -54,6 +54,7 @@ if(TinyGLTF_FOUND)
     gltf/src/gltf_load.cpp
     gltf/src/gltf_sandbox.cpp
     gltf/src/gltf_prepass.cpp
+    gltf/src/gltf_validate.cpp
     gltf/src/gltf_glb.cpp
     gltf/src/gltf_accessors.cpp
     gltf/src/gltf_convert_nodes.cpp

@@ -50,6 +50,7 @@ Status check_json(std::string_view bytes, const GltfReadOptions& options, Checke
   out->doc = json::parse(json_text.begin(), json_text.end(), nullptr, /*allow_exceptions=*/false);
   if (out->doc.is_discarded()) return fail(ErrorCode::kParseError, "", "the glTF JSON is not well-formed");
   if (Status s = prepass(&out->doc, &out->pre); !s) return s;
+  if (Status s = validate_structure(out->doc, report); !s) return s;
   if (Status s = check_buffers(out->doc, out->binary, out->has_bin, out->bin.size()); !s) return s;
   return check_required_extensions(out->doc, report);
 }
@@ -60,6 +61,7 @@ Status run_tinygltf(const CheckedJson& checked, const std::string& base_dir, con
                     tinygltf::Model* model, ImportReport* report) {
   const std::string text = checked.doc.dump();
   Sandbox box = make_sandbox(base_dir, options);
+  if (Status s = check_external_uris(checked.doc, &box, report); !s) return s;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(noop_image_loader, nullptr);
   loader.SetFsCallbacks(sandbox_callbacks(&box));
@@ -135,8 +137,13 @@ const double* GltfSampler::value(std::size_t k) const noexcept {
 }
 
 int GltfDocument::find_animation(std::string_view name_or_index) const noexcept {
-  for (std::size_t i = 0; i < animations.size(); ++i)
-    if (animations[i].name == name_or_index) return static_cast<int>(i);
+  int found = -1;
+  for (std::size_t i = 0; i < animations.size(); ++i) {
+    if (animations[i].name != name_or_index) continue;
+    if (found >= 0) return -1;  // a shared name picks none
+    found = static_cast<int>(i);
+  }
+  if (found >= 0) return found;
   if (name_or_index.empty() || name_or_index.size() > 9) return -1;
   std::size_t v = 0;
   for (char c : name_or_index) {
@@ -144,6 +151,13 @@ int GltfDocument::find_animation(std::string_view name_or_index) const noexcept 
     v = v * 10 + static_cast<std::size_t>(c - '0');
   }
   return v < animations.size() ? static_cast<int>(v) : -1;
+}
+
+std::vector<std::size_t> GltfDocument::animations_named(std::string_view name) const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < animations.size(); ++i)
+    if (animations[i].name == name) out.push_back(i);
+  return out;
 }
 
 Result<GltfDocument> read_gltf_memory(std::string_view bytes, const std::string& base_dir, const GltfReadOptions& options,

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -52,7 +53,11 @@ Status read_file(const std::string& filename, std::size_t cap, std::string* out)
 /// to files).
 struct Sandbox {
   std::filesystem::path root;  // canonical asset folder; empty = refuse every file
-  std::size_t max_bytes = 0;
+  std::size_t max_bytes = 0;        // each file
+  std::size_t max_total_bytes = 0;  // every file read, plus the data: URIs (check_external_uris)
+  std::size_t total_read = 0;
+  // Image files (as tinygltf names them): never read; tinygltf gets a placeholder byte.
+  std::set<std::string> unread;
   // The first file refused for its size (tinygltf would report it as a plain load failure).
   Status limit_error;
   std::string limit_file;  // as tinygltf asked for it
@@ -69,6 +74,13 @@ tinygltf::FsCallbacks sandbox_callbacks(Sandbox* box);
 /// Images are never decoded: the image keeps its uri/bufferView and no pixels.
 bool noop_image_loader(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                        void*);
+
+/// Every buffer's and image's uri before tinygltf reads anything, each error or warning at its
+/// object ("buffers[1].uri: file not found: x.bin"): a buffer's file must be a regular file in the
+/// sandbox, of at most box->max_bytes and exactly its byteLength; images are never read (a bad
+/// one is a warning; box->unread gets them); the decoded data: URIs and the buffer files together
+/// at most box->max_total_bytes (a file named by two buffers counts twice: tinygltf reads it twice).
+Status check_external_uris(const json& doc, Sandbox* box, ImportReport* report);
 
 /// An external file over max_external_bytes, located at the buffer or image whose uri names it.
 Status external_limit_error(const json& doc, const Sandbox& box);
@@ -97,6 +109,16 @@ struct Prepass {
 /// Checks the index fields tinygltf would cast blindly and the animations' shape, and takes every
 /// channel without a target node out of `doc` (into out->pointer_channels).
 Status prepass(json* doc, Prepass* out);
+
+/// Bytes that base64 `payload` decodes to, from its length; *valid when it is well-formed.
+std::size_t base64_decoded_size(std::string_view payload, bool* valid);
+
+/// The document's structure (gltf_validate.cpp): asset.version 2.x and asset.minVersion at most
+/// 2.0; nodes forming disjoint strict trees (children exist, no node its own child or ancestor,
+/// none with two parents); scenes naming existing root nodes once; every accessor's min/max one
+/// finite number per component with min <= max; cameras per 3.10 (a SHOULD is a warning); a
+/// repeated animation name is a warning.
+Status validate_structure(const json& doc, ImportReport* report);
 
 /// Buffers and the references into them, checked before tinygltf so each error names its object.
 Status check_buffers(const json& doc, bool binary, bool has_bin, std::size_t bin_size);

@@ -155,21 +155,6 @@ Status split_channels(std::size_t a, const std::string& where, json* channels, P
 
 // ----- buffers -----------------------------------------------------------------------------------
 
-// Bytes that base64 `payload` decodes to, from its length; *valid when it is well-formed.
-std::size_t base64_decoded_size(std::string_view payload, bool* valid) {
-  std::size_t n = payload.size();
-  std::size_t padding = 0;
-  while (n > 0 && payload[n - 1] == '=' && padding < 2) {
-    --n;
-    ++padding;
-  }
-  *valid = n % 4 != 1 && (padding == 0 || (n + padding) % 4 == 0);
-  for (std::size_t i = 0; i < n && *valid; ++i) {
-    const char c = payload[i];
-    *valid = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
-  }
-  return n / 4 * 3 + (n % 4 == 2 ? 1 : n % 4 == 3 ? 2 : 0);
-}
 
 // A data: URI of an allowed media type, base64, decoding to exactly `length` bytes.
 Status check_data_uri(const std::string& uri, std::uint64_t length, const std::string& w) {
@@ -265,6 +250,22 @@ bool harmless_extension(const std::string& name) {
 }
 
 }  // namespace
+
+// Bytes that base64 `payload` decodes to, from its length; *valid when it is well-formed.
+std::size_t base64_decoded_size(std::string_view payload, bool* valid) {
+  std::size_t n = payload.size();
+  std::size_t padding = 0;
+  while (n > 0 && payload[n - 1] == '=' && padding < 2) {
+    --n;
+    ++padding;
+  }
+  *valid = n % 4 != 1 && (padding == 0 || (n + padding) % 4 == 0);
+  for (std::size_t i = 0; i < n && *valid; ++i) {
+    const char c = payload[i];
+    *valid = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/';
+  }
+  return n / 4 * 3 + (n % 4 == 2 ? 1 : n % 4 == 3 ? 2 : 0);
+}
 
 Status check_structure(std::string_view text, int max_depth) {
   importers::SaxLimits limits;

@@ -132,9 +132,13 @@ struct GltfDocument {
   /// list the readers append to their ImportReport.
   std::vector<std::string> warnings;
 
-  /// Index of the animation with this name, or, if `name_or_index` is a decimal number, that index;
-  /// -1 when there is none.
+  /// Index of the animation with this name, or, if no animation has that name and `name_or_index`
+  /// is a decimal number, that index; -1 when there is none, and also when several animations
+  /// share the name (names need not be unique: such a name picks none; animations_named lists
+  /// them, and the import warned at "animations[i].name").
   int find_animation(std::string_view name_or_index) const noexcept;
+  /// Indices of every animation named `name`, ascending (empty when none is).
+  std::vector<std::size_t> animations_named(std::string_view name) const;
 };
 
 /// Which axis is up on the application side of import and export. glTF itself is always +Y up
@@ -168,8 +172,15 @@ Status check_gltf_axes(GltfUpAxis up_axis, double unit_scale);
 /// Limits and policy of the loader. Every limit is inclusive and exceeding one is kLimitExceeded.
 struct GltfReadOptions {
   std::size_t max_file_bytes = std::size_t{64} << 20;      ///< The .gltf/.glb itself (fstat'ed first).
-  /// Each external buffer or image file (fstat'ed first); over it: kLimitExceeded at "buffers[i].uri".
+  /// Each external buffer file (its size checked before anything is read); over it:
+  /// kLimitExceeded at "buffers[i].uri". Image files are never read.
   std::size_t max_external_bytes = std::size_t{64} << 20;
+  /// The total of every external buffer file read (a file named by several buffers counts once per
+  /// buffer: it is read once per buffer) plus every data: URI decoded (buffers and images), checked
+  /// from the files' sizes and the URIs' lengths before anything is read; over it: kLimitExceeded
+  /// at the uri that takes the total past the limit ("buffers[5].uri"). The GLB BIN chunk is part
+  /// of the file (max_file_bytes) and does not count.
+  std::size_t max_total_external_bytes = std::size_t{256} << 20;
   bool allow_external_files = true;  ///< false: only data: URIs and the GLB chunk are used.
   /// Nesting of arrays and objects in the JSON (the top-level object is 1), checked by an iterative
   /// SAX pass before any DOM exists; over it: kLimitExceeded at the container ("extras[0][0]"). The
@@ -186,9 +197,10 @@ struct GltfReadOptions {
 };
 
 /// Parses glTF or GLB bytes already in memory (GLB when they start with "glTF"). `base_dir` is the
-/// folder external URIs resolve in (they may not leave it: `..`, absolute paths, symlinks out,
-/// non-regular and oversize files are refused: kLimitExceeded at "buffers[i].uri" whose message
-/// names the file); empty means external files are refused. Never throws; on failure nothing but
+/// folder external URIs resolve in (they may not leave it: `..`, symlinks out, missing and
+/// non-regular files are kIoError at "buffers[i].uri" whose message names the file ("file not
+/// found: x.bin"), oversize ones kLimitExceeded there; an image's file is never read, a bad one is
+/// a warning at "images[i].uri"); empty means external files are refused. Never throws; on failure nothing but
 /// the error is returned. On success the warnings (GltfDocument::warnings) are also appended to
 /// `report` when one is given.
 Result<GltfDocument> read_gltf_memory(std::string_view bytes, const std::string& base_dir,
