@@ -12,6 +12,7 @@
 #include "budget_options.hpp"
 #include "cli_activity.hpp"
 #include "cli_output.hpp"
+#include "output_stream.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace pathrail::cli {
@@ -155,6 +156,8 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
   if (args.has("--rail")) usage_error("--rail is for rail files; a glTF file takes --animation NAME|INDEX");
   GltfReadOptions read_options;
   parse_axes(args, &read_options.up_axis, &read_options.unit_scale);
+  unsigned long long max_rows = kDefaultMaxGltfRows;
+  if (auto v = args.value("--max-rows")) max_rows = static_cast<unsigned long long>(parse_count(*v, "--max-rows"));
   doing(filename, "reading the glTF file");
   Result<GltfDocument> doc = read_gltf_file(filename, read_options);
   if (!doc) input_error(file_error_line(filename, doc.status()));
@@ -163,6 +166,13 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
   int index = 0;
   if (auto a = args.value("--animation")) {
     index = doc->find_animation(*a);
+    const std::vector<std::size_t> named = doc->animations_named(*a);
+    if (named.size() > 1) {
+      std::string list;
+      for (std::size_t i : named) list += (list.empty() ? "" : ", ") + std::string("animations[") + std::to_string(i) + "]";
+      input_error(filename + ": animations: " + std::to_string(named.size()) + " animations are named '" + *a + "' (" + list +
+                  "); choose one with --animation INDEX");
+    }
     if (index < 0) input_error(filename + ": animations: no animation named or numbered '" + *a + "'");
   } else if (doc->animations.size() > 1) {
     input_error(filename + ": animations: the file has " + std::to_string(doc->animations.size()) +
@@ -176,50 +186,65 @@ int sample_gltf(const Args& args, const std::string& filename, double fps, std::
     frames = static_cast<long long>(last) + 1;
   }
   if (frames > 100000000) usage_error("too many frames (more than 1e8)");
-  std::vector<std::string> columns = {"frame", "time", "node", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
   // --camera: yfov, znear, zfar appended, on the rows of camera nodes (also those that only zoom);
   // other nodes' rows leave them empty.
   const bool camera = args.has("--camera");
+  // The budget: frames x (animated nodes + animated cameras), refused before any work.
+  {
+    const GltfAnimationPose pose = sample_gltf_animation(doc.value(), static_cast<std::size_t>(index), t0);
+    const std::size_t nodes = camera ? with_camera_nodes(doc.value(), pose).size() : pose.nodes.size();
+    const unsigned long long per_frame = static_cast<unsigned long long>(nodes + pose.cameras.size());
+    unsigned long long rows = 0;
+    if (__builtin_mul_overflow(static_cast<unsigned long long>(frames), per_frame, &rows) || rows > max_rows)
+      input_error(filename + ": " + "animations[" + std::to_string(index) + "]: " + std::to_string(frames) + " frames x " +
+                  std::to_string(per_frame) + " animated nodes and cameras = " + std::to_string(rows) +
+                  " rows, more than the budget of " + std::to_string(max_rows) + " (--max-rows N raises it)");
+  }
+  std::vector<std::string> columns = {"frame", "time", "node", "px", "py", "pz", "qx", "qy", "qz", "qw", "sx", "sy", "sz"};
   if (camera) columns.insert(columns.end(), {"yfov", "znear", "zfar"});
-  Table table;
-  table.columns = columns;
-  std::string csv;
-  for (std::size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c];
-  csv += "\n";
-  std::string json = "{\"columns\": [";
-  for (const std::string& c : columns) json += json_string(c) + ", ";
-  json += "\"weights\"], \"rows\": [";
+  const bool json = format == "json";
+  // Streamed: each frame's rows are written as they are sampled (bounded memory).
+  OutputStream out(args.value("-o"));
+  std::string line;
+  if (json) {
+    line = "{\"columns\": [";
+    for (const std::string& c : columns) line += json_string(c) + ", ";
+    line += "\"weights\"], \"rows\": [";
+  } else {
+    for (std::size_t c = 0; c < columns.size(); ++c) line += (c ? "," : "") + columns[c];
+    line += "\n";
+  }
+  out.write(line);
   bool first_row = true;
+  std::vector<double> row;
   for (long long k = 0; k < frames; ++k) {
     const double time = t0 + static_cast<double>(k) / fps;
     const GltfAnimationPose pose = sample_gltf_animation(doc.value(), static_cast<std::size_t>(index), time);
     const std::vector<GltfNodePose> nodes = camera ? with_camera_nodes(doc.value(), pose) : pose.nodes;
     for (const GltfNodePose& p : nodes) {
       const Transform& x = p.transform;
-      std::vector<double> row = {static_cast<double>(k), time, static_cast<double>(p.node), x.position.x, x.position.y,
-                                 x.position.z, x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w, x.scale.x, x.scale.y,
-                                 x.scale.z};
+      row = {static_cast<double>(k), time, static_cast<double>(p.node), x.position.x, x.position.y,
+             x.position.z, x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w, x.scale.x, x.scale.y,
+             x.scale.z};
       const GltfCamera* values = camera ? camera_values(doc.value(), pose, p.node) : nullptr;
       if (values) row.insert(row.end(), {values->yfov, values->znear, values->zfar});
-      if (camera && format == "csv") {
-        for (std::size_t c = 0; c < row.size(); ++c) csv += (c ? "," : "") + format_number(row[c]);
-        csv += values ? "\n" : ",,,\n";
-        continue;
-      }
-      if (format == "json") {
-        json += first_row ? "\n  [" : ",\n  [";
+      line.clear();
+      if (json) {
+        line += first_row ? "\n  [" : ",\n  [";
         first_row = false;
-        for (double v : row) json += format_number(v) + ", ";
-        json += "[";
-        for (std::size_t i = 0; i < p.weights.size(); ++i) json += (i ? ", " : "") + format_number(p.weights[i]);
-        json += "]]";
+        for (double v : row) line += format_number(v) + ", ";
+        line += "[";
+        for (std::size_t i = 0; i < p.weights.size(); ++i) line += (i ? ", " : "") + format_number(p.weights[i]);
+        line += "]]";
       } else {
-        table.rows.push_back(std::move(row));
+        for (std::size_t c = 0; c < row.size(); ++c) line += (c ? "," : "") + format_number(row[c]);
+        line += camera && !values ? ",,,\n" : "\n";
       }
+      out.write(line);
     }
   }
-  json += "\n]}\n";
-  emit(args.value("-o"), format == "csv" ? (camera ? csv : table.to_csv()) : json);
+  if (json) out.write("\n]}\n");
+  out.finish();
   return kExitOk;
 }
 

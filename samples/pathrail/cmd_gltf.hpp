@@ -18,9 +18,15 @@ bool is_gltf_filename(const std::string& filename);
 /// glTF asset; without -o the embedded .gltf text goes to stdout. Bad input exits 1.
 int convert_to_gltf(const Args& args, const std::string& filename);
 
+/// The default of `sample FILE.glb --max-rows N`: frames x (animated nodes + animated cameras).
+inline constexpr unsigned long long kDefaultMaxGltfRows = 50000000;
+
 /// `sample FILE.glb|.gltf [--animation NAME|INDEX] [--fps] [--start] [--frames|--duration]
-/// [--format csv|json] [-o OUT]`: one row per frame and animated node (ascending node index),
-/// columns frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz; json adds each node's morph `weights`.
+/// [--format csv|json] [--max-rows N] [-o OUT]`: one row per frame and animated node (ascending
+/// node index), columns frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz; json adds each node's
+/// morph `weights`. Refused (exit 1) before any work when frames x (animated nodes + animated
+/// cameras) passes --max-rows; a name shared by several animations is exit 1 listing them. Rows
+/// are written as they are sampled.
 int sample_gltf(const Args& args, const std::string& filename, double fps, std::optional<double> start,
                 long long frames, std::optional<double> duration, const std::string& format);
 

@@ -20,7 +20,7 @@ namespace pathrail::cli {
 
 int run_sample(const Argv& argv) {
   const Args args(argv, {"--rail", "--animation", "--fps", "--start", "--frames", "--duration", "--format", "-o", "--up", "--unit-scale",
-                         "--at-distance", "--max-crossings", "--max-rail-segments", "--max-follow-work"},
+                         "--at-distance", "--max-crossings", "--max-rail-segments", "--max-follow-work", "--max-rows"},
                   {"--velocity", "--crossings", "--camera"});
   if (args.positional().size() != 1) usage_error("expected one FILE");
   if (args.has("--frames") && args.has("--duration")) usage_error("give --frames or --duration, not both");
@@ -64,7 +64,7 @@ int run_sample(const Argv& argv) {
       if (args.has(flag)) usage_error(std::string(flag) + " is for rail files");
     return sample_gltf(args, filename, fps, start, frames, duration, format);
   }
-  for (const char* flag : {"--animation", "--up", "--unit-scale", "--camera"})
+  for (const char* flag : {"--animation", "--up", "--unit-scale", "--camera", "--max-rows"})
     if (args.has(flag)) usage_error(std::string(flag) + " is for glTF files (.glb, .gltf)");
   const RailFile file = load_rail_file(filename);
   const RawRail& chosen = select_rail(file, filename, args.value("--rail"));

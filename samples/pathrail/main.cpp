@@ -150,14 +150,19 @@ const std::vector<Verb>& verbs() {
        "  closed paths wrap. Not for a rail that looks at another rail (its target moves in time).\n"
        "pathrail sample FILE.glb|FILE.gltf [--animation NAME|INDEX] [--fps 60] [--start S]\n"
        "                [--frames N | --duration S] [--format csv|json] [--up y|z] [--unit-scale S]\n"
-       "                [-o OUT]\n"
+       "                [--camera] [--max-rows N] [-o OUT]\n"
        "  One row per frame and animated node (ascending node index), sampled per the glTF spec;\n"
        "  --up z gives Z-up values (glTF (x, y, z) as (x, -z, y)); --unit-scale S multiplies\n"
        "  translations by S (units per glTF metre, > 0, default 1).\n"
        "  --start defaults to 0, the duration to the animation's last key time; --animation may be\n"
-       "  left out when the file has one animation.\n"
+       "  left out when the file has one animation; a name several animations share picks none\n"
+       "  (exit 1, listing them: give the index).\n"
+       "  --max-rows N  budget: frames x (animated nodes + animated cameras), refused (exit 1)\n"
+       "           before any row is sampled when over N (default 50000000)\n"
+       "  Rows are written as they are computed: memory stays bounded whatever the frame count.\n"
        "  columns: frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz (rest values where not animated)\n"
-       "           [,weights: the node's morph weights, with --format json]\n",
+       "           [,weights: the node's morph weights, with --format json]\n"
+       "           [,yfov,znear,zfar with --camera: on camera nodes' rows, empty on the others]\n",
        run_sample},
       {"compare", "compare two golden-frame files (CSV or JSON from sample)",
        "pathrail compare A B [--tol T]\n"

@@ -3,7 +3,10 @@
 
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "../cli/cli_runner.hpp"
+#include "bad_gltf_template.hpp"
 #include "pathrail/gltf.hpp"
 
 namespace {
@@ -73,6 +76,54 @@ SUBCASE("--up and --unit-scale on convert --to gltf and sample") {
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --unit-scale -1").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --up q").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --up z").exit_code == 2);
+}
+
+SUBCASE("sample FILE.glb --max-rows: frames x (animated nodes + cameras), at the budget and one under") {
+  // Nodes 0 and 2 moved, camera 0 (on node 2) zoomed: 3 per frame.
+  nlohmann::json j = gltf_bad::base();
+  j["cameras"] = nlohmann::json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
+  j["nodes"][2]["camera"] = 0;
+  j["animations"][0]["samplers"].push_back({{"input", 0}, {"output", 0}});
+  j["animations"][0]["channels"].push_back({{"sampler", 0}, {"target", {{"node", 2}, {"path", "translation"}}}});
+  j["animations"][0]["channels"].push_back(
+      {{"sampler", 2},
+       {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", "/cameras/0/perspective/yfov"}}}}}}}});
+  const std::string file = write_temp_file("budget_rows.gltf", j.dump());
+  const CliResult at = run_cli("sample '" + file + "' --frames 4 --max-rows 12 --camera");
+  INFO(at.err);
+  REQUIRE(at.exit_code == 0);
+  CHECK(at.out.rfind("frame,time,node,px,py,pz,qx,qy,qz,qw,sx,sy,sz,yfov,znear,zfar\n", 0) == 0);
+  std::size_t lines = 0;
+  for (char c : at.out) lines += c == '\n';
+  CHECK(lines == 1 + 4 * 2);  // the header, 2 node rows per frame
+  const CliResult over = run_cli("sample '" + file + "' --frames 4 --max-rows 11");
+  CHECK(over.exit_code == 1);
+  CHECK(over.out.empty());
+  CHECK(over.err.find("budget_rows.gltf: animations[0]: 4 frames x 3 animated nodes and cameras = 12 rows, more than the "
+                      "budget of 11 (--max-rows N raises it)") != std::string::npos);
+  CHECK(run_cli("sample '" + file + "' --frames 4 --max-rows 12 --format json").exit_code == 0);
+  CHECK(run_cli("sample '" + file + "' --frames 4 --max-rows 11 --format json -o '" + std::string(PATHRAIL_TEST_OUTPUT) +
+                "/rows.json'").exit_code == 1);
+  for (const char* bad : {"abc", "-1", "1.5", ""})
+    CHECK(run_cli("sample '" + file + "' --max-rows '" + std::string(bad) + "'").exit_code == 2);
+  CHECK(run_cli("sample '" + kSamples + "camera_rail.json' --max-rows 10").exit_code == 2);  // rail files: no
+  // The default (5e7) passes ordinary files.
+  CHECK(run_cli("sample '" + file + "' --duration 100").exit_code == 0);
+}
+
+SUBCASE("sample --animation NAME shared by several animations is exit 1 naming them") {
+  nlohmann::json j = gltf_bad::base();
+  j["animations"][0]["name"] = "walk";
+  j["animations"].push_back(j["animations"][0]);
+  const std::string file = write_temp_file("same_names.gltf", j.dump());
+  const CliResult r = run_cli("sample '" + file + "' --animation walk --frames 1");
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("animations: 2 animations are named 'walk' (animations[0], animations[1]); choose one with --animation "
+                   "INDEX") != std::string::npos);
+  const CliResult one = run_cli("sample '" + file + "' --animation 1 --frames 1");
+  INFO(one.err);
+  CHECK(one.exit_code == 0);
+  CHECK(one.err.find("warning: animations[1].name: 'walk' is also the name of animations[0]") != std::string::npos);
 }
 
 SUBCASE("demo also writes the rails as glTF") {
