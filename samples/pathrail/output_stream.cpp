@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "cli_common.hpp"
+#include "cli_output.hpp"
 
 namespace pathrail::cli {
 
@@ -32,8 +33,8 @@ void OutputStream::flush() {
   if (file_) {
     const Status s = writer_.write(buffer_);
     if (!s) input_error(*file_ + ": " + s.message());
-  } else if (std::fwrite(buffer_.data(), 1, buffer_.size(), stdout) != buffer_.size()) {
-    input_error(std::string("standard output: cannot write: ") + std::strerror(errno));
+  } else {
+    write_stdout(buffer_);  // write(2), checked: a closed pipe is the quiet exit 141
   }
   buffer_.clear();
 }
@@ -43,8 +44,6 @@ void OutputStream::finish() {
   if (file_) {
     const Status s = writer_.commit();
     if (!s) input_error(*file_ + ": " + s.message());
-  } else if (std::fflush(stdout) != 0) {
-    input_error(std::string("standard output: cannot write: ") + std::strerror(errno));
   }
 }
 
