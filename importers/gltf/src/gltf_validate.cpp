@@ -341,7 +341,7 @@ Status check_cameras(const json& doc, ImportReport* report) {
       return fail(ErrorCode::kUnknownValue, w + ".type", "'" + t + "' is not perspective or orthographic");
     const char* other = t == "perspective" ? "orthographic" : "perspective";
     if (c.contains(other))
-      return fail(ErrorCode::kWrongType, w + "." + other, "a " + t + " camera must not define " + other);
+      return fail(ErrorCode::kWrongType, w + "." + other, "a camera of type " + t + " must not define " + other);
     const auto projection = c.find(t);
     if (projection == c.end()) return fail(ErrorCode::kMissingField, w + "." + t, "missing (the camera's type is " + t + ")");
     if (!projection->is_object()) return fail(ErrorCode::kWrongType, w + "." + t, "expected an object");
