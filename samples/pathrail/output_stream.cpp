@@ -31,7 +31,7 @@ void OutputStream::flush() {
     const Status s = writer_.write(buffer_);
     if (!s) input_error(*file_ + ": " + s.message());
   } else {
-    write_stdout(buffer_);  // a closed pipe ends the verb quietly there, other errors are exit 1
+    write_stdout(buffer_);  // write(2), checked: a closed pipe is the quiet exit 141
   }
   buffer_.clear();
 }
