@@ -21,7 +21,7 @@ RailFile to_bezier_file(const std::string& filename, const RailFile& file) {
 }  // namespace
 
 int run_convert(const Argv& argv) {
-  std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--max-keys", "--up", "--unit-scale"};
+  std::vector<std::string> value_flags = {"--to", "-o", "--fps", "--max-keys", "--keys", "--up", "--unit-scale"};
   value_flags.insert(value_flags.end(), std::begin(kBudgetFlags), std::end(kBudgetFlags));
   value_flags.insert(value_flags.end(), svg_value_flags().begin(), svg_value_flags().end());
   const Args args(argv, value_flags, {});
@@ -30,7 +30,7 @@ int run_convert(const Argv& argv) {
   if (!to) usage_error("--to is required (bezier)");
   const std::string& filename = args.positional()[0];
   if (*to != "gltf")
-    for (const char* flag : {"--up", "--unit-scale", "--max-rail-segments", "--max-follow-work", "--fps", "--max-keys"})
+    for (const char* flag : {"--up", "--unit-scale", "--max-rail-segments", "--max-follow-work", "--fps", "--max-keys", "--keys"})
       if (args.has(flag)) usage_error(std::string(flag) + " goes with --to gltf");
   if (*to == "bezier") {
     const RailFile file = load_rail_file(filename);

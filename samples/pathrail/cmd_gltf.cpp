@@ -132,6 +132,10 @@ int convert_to_gltf(const Args& args, const std::string& filename) {
     options.fps = *f;
   }
   if (auto v = args.value("--max-keys")) options.max_keys = static_cast<std::size_t>(parse_count(*v, "--max-keys"));
+  if (auto v = args.value("--keys")) {
+    if (*v != "cubic" && *v != "sampled") usage_error("--keys must be cubic or sampled");
+    options.dcc_safe = *v == "sampled";
+  }
   parse_axes(args, &options.up_axis, &options.unit_scale);
   const BuildOptions budgets = build_budget_options(args);
   const RailFile file = load_rail_file(filename);

@@ -1,7 +1,7 @@
 // Fuzz target 5: export round trip. Bytes -> a path (moderate numbers, any kind) and a
 // rail on it (keys / speed / duration timing, any wrap, rmf or tangent orientation, maybe a
 // camera) -> export_gltf in memory (GLB or embedded .gltf, Y-up or Z-up, unit scale 1, 0.01 or 100)
-// -> read_gltf_memory with the same axes and the file system off. An export error is allowed only
+// (default or DCC-safe keys) -> read_gltf_memory with the same axes and the file system off. An export error is allowed only
 // for what the exporter documents (float32 range, keys collapsing in float32); then:
 //  - the file has one node with a translation and a rotation channel, and a camera when the rail
 //    has one (same yfov to float32);
@@ -77,6 +77,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.binary = (out & 1u) != 0;
   options.up_axis = (out & 2u) != 0 ? pathrail::GltfUpAxis::kZUp : pathrail::GltfUpAxis::kYUp;
   options.unit_scale = (out & 4u) != 0 ? 0.01 : (out & 8u) != 0 ? 100.0 : 1.0;
+  // DCC-safe keys (more sampled keys; the same properties hold at every key), where the
+  // translation is sampled anyway: under keys timing it would trade the exact Bézier keys.
+  options.dcc_safe = (out & 16u) != 0 && baked.timing_mode() != pathrail::TimingMode::kKeys;
   options.fps = 4.0 + in.below(57);
   // Keep the frame count small: the target is about correctness, not long files.
   if (baked.duration() * options.fps > 2000.0) options.fps = 2000.0 / baked.duration();

@@ -2,7 +2,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 set(_gltf_sources test_gltf_import.cpp test_gltf_bad.cpp test_gltf_export.cpp test_gltf_axes.cpp
                   test_gltf_catalogue.cpp test_import_convention.cpp test_gltf_sparse.cpp
                   test_gltf_player.cpp test_gltf_rail_channels.cpp test_gltf_export_accuracy.cpp
-                  test_gltf_validation.cpp)
+                  test_gltf_validation.cpp test_gltf_dcc_safe.cpp)
 if(TARGET pathrail)
   list(APPEND _gltf_sources test_gltf_cli.cpp ../cli/cli_runner.cpp)
 endif()

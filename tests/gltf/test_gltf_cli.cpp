@@ -121,6 +121,9 @@ SUBCASE("inspect, convert --to rail|bezier and the rail verbs read glTF files") 
   CHECK(run_cli("convert '" + box + "' --to nonsense").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --max-keys 10").exit_code == 1);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --max-keys x").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --keys sampled").exit_code == 0);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to gltf --keys linear").exit_code == 2);
+  CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --keys sampled").exit_code == 2);
   CHECK(run_cli("convert '" + kSamples + "camera_rail.json' --to bezier --max-keys 10").exit_code == 2);
 }
 

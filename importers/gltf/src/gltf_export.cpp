@@ -444,7 +444,8 @@ void refine_keys(const RailExport& rx, std::vector<KeySample>* keys) {
     hi = k ? glm::max(hi, p) : p;
   }
   const double size = std::max(glm::length(hi - lo), 1e-9);
-  const bool positions = rx.rail.timing_mode() != TimingMode::kKeys;  // keys timing: exact Bézier keys
+  // Keys timing writes exact Bézier keys for the translation (unless DCC-safe keys are asked for).
+  const bool positions = rx.rail.timing_mode() != TimingMode::kKeys || rx.options.dcc_safe;
   for (int pass = 0; pass < 24; ++pass) {
     std::vector<KeySample> refined;
     bool added = false;
@@ -478,8 +479,11 @@ Status sampled_translation(const RailExport& rx, const std::vector<KeySample>& s
 
 Status write_translation(const RailExport& rx, const std::vector<KeySample>& samples, int node_index, ExportDoc* out) {
   TranslationKeys keys;
-  if (Status s = rx.rail.timing_mode() == TimingMode::kKeys ? keyed_translation(rx, &keys)
-                                                            : sampled_translation(rx, samples, &keys);
+  // Keyed (exact Bézier tangents) under `keys` timing, unless DCC-safe keys are asked for (a step
+  // path stays keyed: STEP needs no tangents).
+  const bool keyed = rx.rail.timing_mode() == TimingMode::kKeys &&
+                     (!rx.options.dcc_safe || rx.rail.path().kind() == PathKind::kStep);
+  if (Status s = keyed ? keyed_translation(rx, &keys) : sampled_translation(rx, samples, &keys);
       !s)
     return s;
   // CUBICSPLINE needs two keys (found by fuzz_export_roundtrip: a zero-duration rail has one
@@ -708,6 +712,103 @@ Status write_frame_channels(const RailExport& rx, const std::vector<KeySample>& 
   return Status();
 }
 
+// A curve through keys as an importer that drops the tangents draws it: Blender's auto-clamped
+// handles on each component (the slope at a key the mean of the neighbouring secant slopes, its
+// handles 1/2.5614 of the interval long in time, flat at a local extremum and at the first and
+// last keys, a handle that would pass a neighbour's value clamped to it and the other realigned).
+struct AutoHandles {
+  double left_dt = 0.0, left_dv = 0.0, right_dt = 0.0, right_dv = 0.0;
+};
+
+AutoHandles auto_clamped(const std::vector<double>& t, const std::vector<double>& v, std::size_t k) {
+  constexpr double kHandle = 2.5614;
+  AutoHandles h;
+  const std::size_t n = t.size();
+  if (k > 0) h.left_dt = (t[k] - t[k - 1]) / kHandle;
+  if (k + 1 < n) h.right_dt = (t[k + 1] - t[k]) / kHandle;
+  if (k == 0 || k + 1 == n) return h;  // the ends: flat
+  const double slope = 0.5 * ((v[k] - v[k - 1]) / (t[k] - t[k - 1]) + (v[k + 1] - v[k]) / (t[k + 1] - t[k]));
+  h.left_dv = -slope * h.left_dt;
+  h.right_dv = slope * h.right_dt;
+  const double before = v[k - 1] - v[k], after = v[k + 1] - v[k];
+  if ((before <= 0.0 && after <= 0.0) || (before >= 0.0 && after >= 0.0)) {
+    h.left_dv = h.right_dv = 0.0;  // an extremum
+    return h;
+  }
+  // Clamped: a handle may not go beyond its neighbour's value; the other follows its slope.
+  if ((before < 0.0 && h.left_dv < before) || (before > 0.0 && h.left_dv > before)) {
+    h.left_dv = before;
+    h.right_dv = -h.left_dv / h.left_dt * h.right_dt;
+  }
+  if ((after < 0.0 && h.right_dv < after) || (after > 0.0 && h.right_dv > after)) {
+    h.right_dv = after;
+    h.left_dv = -h.right_dv / h.right_dt * h.left_dt;
+  }
+  return h;
+}
+
+// The 2D Bézier (t0, v0), (t0 + a.right_dt, v0 + a.right_dv), (t1 - b.left_dt, v1 + b.left_dv),
+// (t1, v1) at time `time` (its time coordinate is monotone: solved by bisection).
+double bezier_at_time(double t0, double v0, const AutoHandles& a, double t1, double v1, const AutoHandles& b, double time) {
+  const double x1 = t0 + a.right_dt, x2 = t1 - b.left_dt, y1 = v0 + a.right_dv, y2 = v1 + b.left_dv;
+  auto at = [](double p0, double p1, double p2, double p3, double s) {
+    const double r = 1.0 - s;
+    return r * r * r * p0 + 3.0 * r * r * s * p1 + 3.0 * r * s * s * p2 + s * s * s * p3;
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (at(t0, x1, x2, t1, mid) < time ? lo : hi) = mid;
+  }
+  return at(v0, y1, y2, v1, 0.5 * (lo + hi));
+}
+
+// DCC-safe keys: adds a key in the middle of every interval where the auto-clamped curve through
+// the keys' positions misses the rail by more than half of options.dcc_tolerance of the size (at
+// a quarter, the middle and three quarters), until none does or the keys reach the cap.
+void refine_for_auto_handles(const RailExport& rx, std::vector<KeySample>* keys) {
+  glm::dvec3 lo(0.0), hi(0.0);
+  for (std::size_t k = 0; k < keys->size(); ++k) {
+    const glm::dvec3& p = (*keys)[k].at.transform.position;
+    lo = k ? glm::min(lo, p) : p;
+    hi = k ? glm::max(hi, p) : p;
+  }
+  const double tolerance = 0.5 * rx.options.dcc_tolerance * std::max(glm::length(hi - lo), 1e-9);
+  const std::size_t cap = std::min(rx.options.max_keys, 16 * keys->size() + 1000);
+  for (int pass = 0; pass < 32; ++pass) {
+    const std::size_t n = keys->size();
+    std::vector<double> t(n), v[3];
+    for (int c = 0; c < 3; ++c) v[c].resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      t[k] = (*keys)[k].time;
+      for (int c = 0; c < 3; ++c) v[c][k] = (*keys)[k].at.transform.position[c];
+    }
+    std::vector<KeySample> refined;
+    bool added = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      refined.push_back((*keys)[k]);
+      if (k + 1 == n) break;
+      const double td = t[k + 1] - t[k];
+      const double middle = rx.key_time(t[k] + 0.5 * td);
+      if (!(td > 1e-6 && middle > t[k] && middle < t[k + 1] && refined.size() + (n - k) < cap)) continue;
+      double worst = 0.0;
+      for (double f : {0.25, 0.5, 0.75}) {
+        const double time = t[k] + f * td;
+        glm::dvec3 drawn;
+        for (int c = 0; c < 3; ++c)
+          drawn[c] = bezier_at_time(t[k], v[c][k], auto_clamped(t, v[c], k), t[k + 1], v[c][k + 1], auto_clamped(t, v[c], k + 1), time);
+        worst = std::max(worst, glm::length(drawn - rx.sample_exact(time).transform.position));
+      }
+      if (worst > tolerance) {
+        refined.push_back(sample_key(rx, t[k] + 0.5 * td, false, 0.5 * td, 0.5 * td));
+        added = true;
+      }
+    }
+    *keys = std::move(refined);
+    if (!added) break;
+  }
+}
+
 // The keys of a rail's sampled channels: every 1/fps s, the knot times, and where it passes a
 // knot or a roll/scale/yfov key; refused beyond options.max_keys before any is made.
 Result<std::vector<KeySample>> rail_keys(const RailExport& rx) {
@@ -724,6 +825,7 @@ Result<std::vector<KeySample>> rail_keys(const RailExport& rx) {
   const std::vector<double> times = with_event_times(rx.rail, frame_times(rx.rail, rx.options.fps), &events);
   std::vector<KeySample> keys = sample_keys(rx, times, events);
   refine_keys(rx, &keys);
+  if (rx.options.dcc_safe) refine_for_auto_handles(rx, &keys);
   return keys;
 }
 

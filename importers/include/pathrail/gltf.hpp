@@ -280,6 +280,15 @@ struct GltfExportOptions {
   double fps = 60.0;
   /// true: GLB container; false: .gltf JSON with the buffer embedded as a base64 data: URI.
   bool binary = true;
+  /// DCC-safe keys: importers that drop CUBICSPLINE tangents and put their own auto-clamped
+  /// handles on the key values (Blender 3.x) must still land on the rail. The translation is
+  /// then always sampled (also under `keys` timing), and keys are added until a curve through them
+  /// with auto-clamped handles (Blender's rule: slopes from the neighbouring keys, handles a
+  /// 2.5614th of the interval long, flat at extremes and at the ends, clamped to the
+  /// neighbours' values) stays within dcc_tolerance of the path's bounding-box diagonal. The
+  /// tangents are still written, for importers that use them. `--keys sampled` on the CLI.
+  bool dcc_safe = false;
+  double dcc_tolerance = 1e-4;
   /// Most keys one rail's sampled channels may get (about duration x fps, plus its knots and
   /// keys): a longer motion or a higher fps is kLimitExceeded at "/rails/N" before any key is made.
   std::size_t max_keys = 1000000;
