@@ -221,7 +221,14 @@ TEST_CASE("cli streaming: sample of 10^7 frames into a pipe keeps its peak memor
   const std::string file = write_temp_file(
       "stream_line.json", "{\"pathrail\": 1, \"paths\": [{\"name\": \"p\", \"kind\": \"linear\", \"points\": [[0, 0, 0], [0, 0, -" +
                               std::to_string(frames) + "]]}], \"rails\": [{\"name\": \"r\", \"path\": \"p\", \"timing\": {\"mode\": \"speed\", \"speed\": 1}}]}");
-  const Measured m = measure(std::string(PATHRAIL_CLI) + " sample " + file + " --fps 1 --frames " + std::to_string(frames));
+#ifdef PATHRAIL_TEST_SANITIZED
+  // AddressSanitizer keeps freed memory in a quarantine of 256 MB by default: bounded, but it is
+  // the sanitizer's memory, not the command's. A small one measures the command.
+  const std::string env = "ASAN_OPTIONS=\"${ASAN_OPTIONS}:quarantine_size_mb=8\" ";
+#else
+  const std::string env;
+#endif
+  const Measured m = measure(env + std::string(PATHRAIL_CLI) + " sample " + file + " --fps 1 --frames " + std::to_string(frames));
   CHECK(m.status == 0);
   INFO("peak RSS " << m.max_rss_kb << " KiB for " << m.bytes << " bytes");
   CHECK(m.bytes > frames * 25);

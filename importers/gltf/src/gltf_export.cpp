@@ -1,7 +1,8 @@
 // Rails out as glTF 2.0 (see gltf.hpp, export_gltf). The JSON is written here with nlohmann-json
 // (tinygltf 2.7.0 would write "node": -1 on pointer channels and "zfar": 0 on infinite cameras),
 // the binary buffer by hand; .glb or embedded .gltf. Per rail: its node, a translation channel
-// (keyed or sampled), rotation / scale / yfov channels at the frame rate, and its camera.
+// (keyed or sampled), CUBICSPLINE rotation / scale / yfov channels on the sampled keys (or the
+// rail's time-keyed channels as they are), and its camera.
 #include <algorithm>
 #include <cctype>
 #include <cfloat>
@@ -385,7 +386,7 @@ KeySample sample_key(const RailExport& rx, double time, bool event, double gap_b
 
 // The rail's keys at `times` (merged, ascending); `events` are the times among them where it
 // passes a knot or a key.
-std::vector<KeySample> sample_keys(const RailExport& rx, const std::vector<double>& times, const std::vector<double>& events) {
+std::vector<KeySample> sample_rail_keys(const RailExport& rx, const std::vector<double>& times, const std::vector<double>& events) {
   std::vector<KeySample> keys;
   for (std::size_t k = 0; k < times.size(); ++k) {
     const double gap_before = k > 0 ? times[k] - times[k - 1] : 0.0;
@@ -823,7 +824,7 @@ Result<std::vector<KeySample>> rail_keys(const RailExport& rx) {
   }
   std::vector<double> events;
   const std::vector<double> times = with_event_times(rx.rail, frame_times(rx.rail, rx.options.fps), &events);
-  std::vector<KeySample> keys = sample_keys(rx, times, events);
+  std::vector<KeySample> keys = sample_rail_keys(rx, times, events);
   refine_keys(rx, &keys);
   if (rx.options.dcc_safe) refine_for_auto_handles(rx, &keys);
   return keys;

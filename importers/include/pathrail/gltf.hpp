@@ -305,13 +305,20 @@ struct GltfExportOptions {
 /// Exports every rail of `set` (errors located at "/rails/I", I the rail's file index) as a
 /// glTF 2.0 asset in memory. Per rail, a node (a perspective camera node with the rail's yfov,
 /// znear and a finite zfar when it has a camera) and, in one animation shared by all rails:
-///  - translation, CUBICSPLINE: when the rail uses `keys` timing, one key per knot with the Bézier
-///    form's tangents (out 3(P1 - P0) / dt, in 3(P3 - P2) / dt), which replays the rail exactly up
-///    to float32 rounding (a step path: STEP keys); otherwise keys every 1/fps s over the rail's
-///    motion (plus its end) with the rail's exact position and velocity;
-///  - rotation, LINEAR quaternions every 1/fps s (plus the end), kept in one hemisphere;
-///  - scale, LINEAR at the same times, only when some sample differs from (1, 1, 1);
-///  - yfov, LINEAR through KHR_animation_pointer, only when the yfov changes.
+///  - translation, CUBICSPLINE: when the rail uses `keys` timing (and not dcc_safe), one key per
+///    knot with the Bézier form's tangents (out 3(P1 - P0) / dt, in 3(P3 - P2) / dt), which replays
+///    the rail exactly up to float32 rounding (a step path: STEP keys); otherwise the sampled keys
+///    below with the rail's exact position and velocity;
+///  - rotation, CUBICSPLINE with tangents from the angular velocity (dq/dt = (0, w) q / 2), kept in
+///    one hemisphere;
+///  - scale (only when some key differs from (1, 1, 1)) and yfov (through KHR_animation_pointer,
+///    only when it changes), CUBICSPLINE with one-sided differences as tangents;
+///  - time-keyed channels (RawRail::channels) as they are, znear/zfar through the pointer too.
+/// The sampled keys: every 1/fps s and the end, the knot times, where the rail passes a knot or a
+/// roll/scale/yfov key (with separate in- and out-tangents there), and the middles of intervals
+/// that miss the rail by more than a quarter of 1e-6 of its size, 1e-5 rad or 1e-6 rad of yfov
+/// (at most 8 times the frame keys plus 1,000); with dcc_safe, more where a tangent-dropping
+/// importer would miss (GltfExportOptions::dcc_safe). Beyond max_keys: kLimitExceeded.
 /// Times are rail times (seconds) from the rail's start. Errors: kOutOfRange on a negative time or
 /// one that does not fit float32, kBadCount when two keys collapse to the same float32 time,
 /// kNotFinite on a non-finite value, kOutOfRange on an empty set, bad fps or bad unit_scale. Values
