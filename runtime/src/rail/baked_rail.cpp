@@ -250,8 +250,11 @@ PATHRAIL_HOT_INLINE BakedRail::Placement BakedRail::place(const Motion& m, RailC
     case TimingMode::kDuration: {
       const double x = duration_ > 0.0 ? tau / duration_ : 0.0;
       const Ease& ease = extras().timing().ease;
-      p.distance = L * ease_value(ease, x);
-      rate = duration_ > 0.0 ? L / duration_ * ease_slope(ease, x) : 0.0;
+      // An overshooting cubic-bezier ease (y beyond [0, 1]) holds the path's ends, as distance
+      // keys do: the distance stays in [0, L] and the rail stands still while held.
+      const double d = L * ease_value(ease, x);
+      p.distance = std::clamp(d, 0.0, L);
+      rate = duration_ > 0.0 && p.distance == d ? L / duration_ * ease_slope(ease, x) : 0.0;
       break;
     }
     case TimingMode::kDistanceKeys: {
