@@ -11,6 +11,7 @@
 
 #include "pathrail/gltf.hpp"
 #include "pathrail/json.hpp"
+#include "rail_size.hpp"
 #include "test_helpers.hpp"
 
 using namespace pathrail;
@@ -82,16 +83,6 @@ double fcurve_value(const BezTriple& a, const BezTriple& b, double time) {
   return bez(a.key[1], a.right[1], b.left[1], b.key[1], 0.5 * (lo + hi));
 }
 
-double diagonal(const BakedRail& rail) {
-  glm::dvec3 lo(1e300), hi(-1e300);
-  for (int i = 0; i <= 400; ++i) {
-    const glm::dvec3 p = rail.sample_at_ratio(i / 400.0).transform.position;
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return std::max(glm::length(hi - lo), 1e-9);
-}
-
 // The largest miss (relative to the diagonal) between keys of the emulated importer on every
 // rail of the set's export.
 double tangent_dropping_error(const RailSet& set, double fps, bool dcc_safe) {
@@ -119,7 +110,7 @@ double tangent_dropping_error(const RailSet& set, double fps, bool dcc_safe) {
       curves[c] = blender_auto_clamped(translation->times, values);
     }
     const BakedRail& rail = set.rails()[r];
-    const double diag = diagonal(rail);
+    const double diag = rail_path_diagonal(rail);
     const double end = rail.start_time() + rail.duration();
     for (std::size_t k = 0; k + 1 < n; ++k) {
       for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {

@@ -11,6 +11,7 @@
 
 #include "pathrail/gltf.hpp"
 #include "pathrail/json.hpp"
+#include "rail_size.hpp"
 #include "test_helpers.hpp"
 
 using namespace pathrail;
@@ -31,16 +32,6 @@ double angle_between(const glm::dquat& a, const glm::dquat& b) {
   return 2.0 * std::asin(std::min(1.0, glm::length(glm::dvec3(d.x, d.y, d.z))));
 }
 
-double diagonal(const BakedRail& rail) {
-  glm::dvec3 lo(1e300), hi(-1e300);
-  for (int i = 0; i <= 400; ++i) {
-    const glm::dvec3 p = rail.sample_at_ratio(i / 400.0).transform.position;
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  return std::max(glm::length(hi - lo), 1e-9);
-}
-
 // Exports the set at `fps`, reads it back and compares every rail between and on its keys.
 Errors export_errors(const RailSet& set, double fps) {
   GltfExportOptions options;
@@ -55,7 +46,7 @@ Errors export_errors(const RailSet& set, double fps) {
   Errors worst;
   for (std::size_t r = 0; r < set.rails().size(); ++r) {
     const BakedRail& rail = set.rails()[r];
-    const double diag = diagonal(rail);
+    const double diag = rail_path_diagonal(rail);
     std::vector<double> keys;
     for (const GltfChannel& ch : anim.channels)
       if (ch.node == static_cast<int>(r) || (ch.path == GltfTargetPath::kCameraProperty && ch.camera == doc->nodes[r].camera))
